@@ -35,6 +35,9 @@ from .features import receptance_features
 from .sensitivity import Sensitivity, sensitivity
 from .calibrate import (DecayRateData, FeatureData, FitResult, FitWarning, IdentifiabilityWarning,
                         ReceptanceData, fit_track)
+from .noise import NoiseResult, NoiseSettings, WheelModel, rolling_noise
+from .roughness_spectra import RoughnessSpectrum
+from .noise_sweep import NoiseCase
 
 __version__ = version()
 
@@ -53,5 +56,6 @@ __all__ = [
     "receptance_features", "Sensitivity", "sensitivity",
     "fit_track", "FitResult", "ReceptanceData", "DecayRateData", "FeatureData",
     "FitWarning", "IdentifiabilityWarning",
+    "rolling_noise", "NoiseResult", "NoiseSettings", "WheelModel", "RoughnessSpectrum", "NoiseCase",
     "WrError", "WrValueError", "WrMemoryError", "WrSingularError", "WrRuntimeError", "WrIOError",
 ]
