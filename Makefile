@@ -342,6 +342,7 @@ $(BUILD)/bench/%: bench/%.c $(STATIC)
 
 bench: all $(BENCH_BIN)
 	$(Q)for b in $(BENCH_BIN); do echo "== $$b"; $$b || exit 1; done
+	$(Q)echo "== bench/bench_noise.py"; $(VENV)/bin/python bench/bench_noise.py
 
 # ---------------------------------------------------------------- install
 # Headers, both libraries, libwr.pc, the CMake package (libwr::wr) and the

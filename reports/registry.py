@@ -53,6 +53,12 @@ SECTIONS = (
      "which changes the band spectra under the leading and trailing wheels and the dampers' "
      "benefit where the track's waves travel from one wheel to the next with little decay."),
 )
+SECTIONS += (
+    ("noise", "Rolling noise (ours)", False,
+     "Beyond the publication, which stops at vibration: the sound power of rail, sleepers and wheel "
+     "from the exact track response, the rail dampers' and the pads' effect in dB(A), and the "
+     "CNOSSOS-EU track transfer function (docs/noise.md)."),
+)
 SECTION_IDS = tuple(s[0] for s in SECTIONS)
 
 

@@ -37,6 +37,7 @@ RailwayCnossosEU_2020.json) is given for comparison by ``cnossos_filter``.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -120,14 +121,18 @@ def filter_1d(k, a):
     return _H2(np.asarray(k, float) * float(a))
 
 
-def filter_2d(k, a, b, slope=2.0, n=400):
+@functools.lru_cache(maxsize=8)
+def _theta_rule(n):
+    th, wt = np.polynomial.legendre.leggauss(n)
+    return 0.5 * np.pi * th, 0.5 * np.pi * wt
+
+
+def filter_2d(k, a, b, slope=2.0, n=96):
     """|H2|^2 of the two-dimensional filter (isotropic roughness whose 1D
     spectrum falls as k^-slope, slope > 0) at wavenumbers k (rad/m).
     t = tan(theta) substitution on (-pi/2, pi/2), Gauss-Legendre with n points."""
     p = checks.number(slope, "slope", positive=True)
-    th, wt = np.polynomial.legendre.leggauss(n)
-    th = 0.5 * np.pi * th
-    wt = 0.5 * np.pi * wt
+    th, wt = _theta_rule(int(n))
     t = np.tan(th)
     w = wt * (1 + t * t) ** (-(p + 1) / 2) * (1 + t * t)   # dt = (1 + t^2) dtheta
     k = np.atleast_1d(np.asarray(k, float))

@@ -225,7 +225,23 @@ def rail_efficiency(freqs, section=None, ground_y=None):
     return _rail_cached(section, tuple(float(f) for f in np.atleast_1d(freqs)), ground_y).copy()
 
 
+@functools.lru_cache(maxsize=64)
+def _gauss(n):
+    return np.polynomial.legendre.leggauss(n)
+
+
 def piston_efficiency(freqs, length, width, c=C_AIR, n=48):
+    """Cached wrapper of _piston (one computation per geometry and bands)."""
+    return _piston_cached(tuple(float(f) for f in np.atleast_1d(freqs)), float(length), float(width),
+                          float(c), int(n)).copy()
+
+
+@functools.lru_cache(maxsize=32)
+def _piston_cached(freqs, length, width, c, n):
+    return _piston(np.array(freqs), length, width, c, n)
+
+
+def _piston(freqs, length, width, c=C_AIR, n=48):
     """A rigid rectangular piston in an infinite baffle (the half-sleeper's
     top face): sigma = (2k / (pi a b)) int_0^a int_0^b (a - u)(b - w)
     sin(k r) / r du dw, r = sqrt(u^2 + w^2) (the Rayleigh integral reduced
@@ -237,8 +253,8 @@ def piston_efficiency(freqs, length, width, c=C_AIR, n=48):
         k = 2 * np.pi * f / c
         nu = max(n, int(4 * k * a / np.pi) + 8)
         nw = max(n, int(4 * k * b / np.pi) + 8)
-        tu, wu = np.polynomial.legendre.leggauss(nu)
-        tw, ww = np.polynomial.legendre.leggauss(nw)
+        tu, wu = _gauss(nu)
+        tw, ww = _gauss(nw)
         u, w = 0.5 * a * (tu + 1), 0.5 * b * (tw + 1)
         U, W = np.meshgrid(u, w, indexing="ij")
         r = np.hypot(U, W)

@@ -86,7 +86,7 @@ def test_every_expected_figure_is_present_and_decodes_as_png(report, root):
     want = expected_figures(root)
     # 20: the fitted variant, 21: the alternative readings, 22-25: discrete defects,
     # 26-29: several wheels
-    assert set(want) == {str(n) for n in range(3, 30)} | {"D1", "D2"}
+    assert set(want) == {str(n) for n in range(3, 30)} | {"D1", "D2", "N1", "N2", "N3"}
     missing = [n for n in want if n not in figs]
     assert not missing, f"figures missing from the report: {missing}"
     for n in want:
