@@ -88,8 +88,12 @@ def fig_reduction(ctx, spec=None):
             a.semilogx(f, red["total"], color="k", ls=ls, lw=0.8, label=f"total L_W, {p}")
             a.semilogx(dr0.band_hz, est, color=C_WITHOUT, ls=ls, marker="o", ms=3,
                        label=f"10 lg(DR ratio), {p}")
-            rows.append([p, f"{b}", fmt_fixed(red["rail_a"], 2), fmt_fixed(red["track_a"], 2),
-                         fmt_fixed(red["total_a"], 2)])
+            r0 = res[(p, b, False)]
+            est_rail = r0.lw_rail.copy()
+            est_rail[(f >= 100) & (f <= 5000)] -= est            # the estimate applied to the rail
+            est_a = r0.a_total(r0.lw_rail) - r0.a_total(est_rail)
+            rows.append([p, f"{b}", fmt_fixed(red["rail_a"], 2), fmt_fixed(est_a, 2),
+                         fmt_fixed(red["track_a"], 2), fmt_fixed(red["total_a"], 2)])
             for fk, rr, e in zip(dr0.band_hz, red["rail"][(f >= 100) & (f <= 5000)], est):
                 band_rows.append([p, f"{b}", f"{fk:g}", fmt_fixed(rr, 2), fmt_fixed(e, 2)])
         a.grid(True, which="both", alpha=0.3)
@@ -105,12 +109,12 @@ def fig_reduction(ctx, spec=None):
         "The estimate assumes the rail power is proportional to the squared point velocity over the "
         "decay rate, and that the point velocity does not change.",
         png_uri(fig),
-        [Table("Dampers' reduction in dB(A) at 60 m/s", ["pad", "bay (m)", "rail", "rail + sleepers",
-                                                          "total"], rows),
+        [Table("Dampers' reduction in dB(A) at 60 m/s", ["pad", "bay (m)", "rail", "rail, DR estimate",
+                                                          "rail + sleepers", "total"], rows),
          Table("Per band: rail power reduction and the decay-rate estimate (dB)",
                ["pad", "bay (m)", "band (Hz)", "rail L_W", "10 lg DR ratio"], band_rows, collapsed=True)],
-        summary=f"stiff pads, bay {s[1]} m: the dampers cut the rail's power by {s[2]} dB(A), the "
-                f"total by {s[4]} dB(A)")
+        summary=f"stiff pads, bay {s[1]} m: the dampers cut the rail's power by {s[2]} dB(A) "
+                f"(decay-rate estimate {s[3]} dB(A)), the total by {s[5]} dB(A)")
 
 
 @figure("N3", "noise", "Contact filters and the CNOSSOS-EU track transfer functions")
