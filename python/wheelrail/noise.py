@@ -122,6 +122,7 @@ class NoiseSettings:
     sleeper_length: float = 1.25    # radiating half-sleeper, m
     sleeper_width: float = 0.25     # m
     ground_y: float | None = None   # rigid ground for the rail BEM (m), None: free field
+    rail_panel: float | None = None  # BEM panel length (m); None: 4 mm or lambda/12
     distance: float = 7.5           # microphone from the track centre, m
     height: float = 1.2             # microphone above the rail head, m
     gauge: float = 1.5              # distance between the rails' centres, m
@@ -141,6 +142,11 @@ class NoiseSettings:
         for name in ("rail_radius", "roughness_slope", "sleeper_length", "sleeper_width",
                      "distance", "height", "gauge", "axle_spacing"):
             checks.number(getattr(self, name), name, positive=True)
+        if self.rail_panel is not None:
+            checks.number(self.rail_panel, "rail_panel", positive=True, unit="m")
+        if self.ground_y is not None and not checks.number(self.ground_y, "ground_y", unit="m") < 0:
+            raise checks.invalid(f"ground_y = {self.ground_y} m: the ground must lie below the "
+                                 "rail foot (y = 0)")
 
 
 def track_energy(track: Track, freqs, positions, n_gauss=12):
@@ -314,7 +320,7 @@ def rolling_noise(track: Track, wheel=None, roughness: RoughnessSpectrum | None 
     r2 = 1e-12 * 10.0 ** (eff / 10)
     resp = _response(track, wm, k_h, freq, s)
     rho_c = radiation.RHO_AIR * radiation.C_AIR
-    sig_r = radiation.rail_efficiency(freq, ground_y=s.ground_y)
+    sig_r = radiation.rail_efficiency(freq, ground_y=s.ground_y, panel_len=s.rail_panel)
     sig_s = radiation.piston_efficiency(freq, s.sleeper_length, s.sleeper_width)
     sig_w = radiation.wheel_efficiency(freq, wm.radius)
     pv = radiation.rail_49e1().vertical_perimeter

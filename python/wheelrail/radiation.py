@@ -214,15 +214,16 @@ def cylinder_efficiency(ka, n):
 
 
 @functools.lru_cache(maxsize=32)
-def _rail_cached(section, freqs, ground_y):
-    return efficiency(section, np.array(freqs), "vertical", ground_y=ground_y)
+def _rail_cached(section, freqs, ground_y, panel_len):
+    return efficiency(section, np.array(freqs), "vertical", panel_len=panel_len, ground_y=ground_y)
 
 
-def rail_efficiency(freqs, section=None, ground_y=None):
+def rail_efficiency(freqs, section=None, ground_y=None, panel_len=None):
     """The rail's vertical radiation efficiency at freqs (Hz), computed
-    once per (section, frequencies, ground) and cached."""
+    once per (section, frequencies, ground, panel length) and cached."""
     section = section or rail_49e1()
-    return _rail_cached(section, tuple(float(f) for f in np.atleast_1d(freqs)), ground_y).copy()
+    return _rail_cached(section, tuple(float(f) for f in np.atleast_1d(freqs)), ground_y,
+                        panel_len).copy()
 
 
 @functools.lru_cache(maxsize=64)

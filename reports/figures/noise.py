@@ -23,7 +23,8 @@ SPEED = 60.0
 
 def _settings(ctx):
     quick = getattr(ctx.settings, "name", "") == "quick"
-    return NoiseSettings(lines=2, positions=2) if quick else NoiseSettings()
+    # quick: 8 mm panels (1.5 % off in sigma, 0.07 dB) and fewer lines
+    return NoiseSettings(lines=2, positions=2, rail_panel=0.008) if quick else NoiseSettings()
 
 
 @functools.lru_cache(maxsize=4)

@@ -150,15 +150,23 @@ def test_bad_arguments():
         N.NoiseSettings(lines=0)
     with pytest.raises(errors.WrValueError, match="track"):
         N.rolling_noise("track")
+    with pytest.raises(errors.WrValueError, match="ground_y = 0.1"):
+        N.NoiseSettings(ground_y=0.1)
+    with pytest.raises(errors.WrValueError, match="rail_panel"):
+        N.NoiseSettings(rail_panel=0.0)
 
 
 def test_sweep_matches_direct_runs():
     cases = [wr.NoiseCase(wr.TrackSpec.paper(pad), speed=v, settings=FAST)
              for pad in ("stiff", "soft") for v in (40.0, 60.0)]
     res = wr.sweep(cases, workers=1)
-    for c, r in zip(cases, res):
+    import concurrent.futures as cf
+    with cf.ThreadPoolExecutor(2) as ex:                         # another executor, other chunks
+        pooled = wr.sweep(cases, executor=ex)
+    for c, r, q in zip(cases, res, pooled):
         d = c.run()
         assert np.array_equal(r.lw_total, d.lw_total)
+        assert np.array_equal(q.lh_track, d.lh_track)
 
 
 def test_cli_noise_writes_csv_png_and_json(cli, tmp_path):
