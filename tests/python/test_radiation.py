@@ -64,3 +64,26 @@ def test_rail_efficiency_is_cached_and_ground_changes_it():
 def test_bad_motion():
     with pytest.raises(errors.WrValueError, match="motion = 'twist'"):
         R.efficiency(R.circle(A, 16), [100.0], "twist")
+
+
+def test_rail_power_equals_far_field_flux():
+    # second method for a section without a closed form: the surface power
+    # 1/2 Re sum p conj(v_n) ds against the far-field intensity |p|^2 / 2
+    # integrated over a circle of radius 40 m (rho = c = 1), the field
+    # evaluated from the same surface solution by the representation
+    # formula.  3e-3: the two differ by the discretisation error of the
+    # panels at the section's corners (1.3e-3 at 4 mm, 4e-4 at 2 mm,
+    # 2.9e-3 at 8 mm: it converges), far above the circle's quadrature and
+    # near-field terms at 40 m.
+    sec = R.rail_49e1()
+    for f in (800.0, 2500.0):
+        k = 2 * np.pi * f / R.C_AIR
+        p, vn, ln = R._solve(sec, k, R._MOTIONS["vertical"], 0.004, None)
+        surface = 0.5 * np.real(np.sum(p * np.conj(vn) * ln))
+        a, b = sec.panels(0.004)
+        th = 2 * np.pi * np.arange(720) / 720
+        pts = 40.0 * np.column_stack([np.cos(th), np.sin(th)]) + np.array([0.0, 0.075])
+        S, D = R._kernels(k, pts, a, b)
+        pf = D @ p - S @ (1j * k * vn)
+        flux = 0.5 * np.sum(np.abs(pf) ** 2) * 40.0 * 2 * np.pi / 720
+        assert flux == pytest.approx(surface, rel=3e-3), f
