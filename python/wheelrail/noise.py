@@ -302,7 +302,9 @@ def rolling_noise(track: Track, wheel=None, roughness: RoughnessSpectrum | None 
     """Rolling-noise band spectra of `track` under `wheel` (a wr.Wheel or a
     WheelModel; default the publication's wheel as a rigid mass) rolling at
     `speed` (m/s) on `roughness` (rail; default the ISO 3095 limit) plus
-    `wheel_roughness` (default none), for a train of `axles` axles."""
+    `wheel_roughness` (default none), for a train of `axles` axles.  The
+    contact stiffness and the Hertz patch take the load and Hertz constant
+    of a wr.Wheel; a WheelModel uses the publication's (wr.Wheel())."""
     if not isinstance(track, Track):
         raise checks.invalid(f"track = {track!r}: expected a wheelrail.Track")
     s = settings or NoiseSettings()

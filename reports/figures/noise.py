@@ -21,8 +21,12 @@ BAYS = (0.544, 0.594)
 SPEED = 60.0
 
 
+def _quick(ctx):
+    return getattr(ctx.settings, "name", "") == "quick"
+
+
 def _settings(ctx):
-    quick = getattr(ctx.settings, "name", "") == "quick"
+    quick = _quick(ctx)
     # quick: 8 mm panels (1.5 % off in sigma, 0.07 dB) and fewer lines
     return NoiseSettings(lines=2, positions=2, rail_panel=0.008) if quick else NoiseSettings()
 
@@ -82,8 +86,10 @@ def fig_reduction(ctx, spec=None):
         for p, ls in (("stiff", "-"), ("soft", "--")):
             red = reduction(res[(p, b, False)], res[(p, b, True)])
             f = res[(p, b, False)].freq
-            dr0 = ctx.track(p, b, False).decay_rate(bands=list(f[(f >= 100) & (f <= 5000)]))
-            dr1 = ctx.track(p, b, True).decay_rate(bands=list(dr0.band_hz))
+            lines = 16 if _quick(ctx) else 64
+            dr0 = ctx.track(p, b, False).decay_rate(bands=list(f[(f >= 100) & (f <= 5000)]),
+                                                    lines_per_band=lines)
+            dr1 = ctx.track(p, b, True).decay_rate(bands=list(dr0.band_hz), lines_per_band=lines)
             est = 10 * np.log10(dr1.decay_rate_db_per_m / dr0.decay_rate_db_per_m)
             a.semilogx(f, red["rail"], color=C_WITH, ls=ls, label=f"rail L_W, {p}")
             a.semilogx(f, red["total"], color="k", ls=ls, lw=0.8, label=f"total L_W, {p}")
