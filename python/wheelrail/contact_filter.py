@@ -42,7 +42,7 @@ import math
 
 import numpy as np
 
-from . import checks
+from . import checks, radiation
 
 __all__ = ["Patch", "hertz_patch", "filter_1d", "filter_2d", "band_filter", "level_db", "CNOSSOS_WAVELENGTHS",
            "CNOSSOS_FILTERS", "cnossos_filter"]
@@ -64,13 +64,14 @@ class Patch:
 
 
 def _ellipk_e(e):
-    from scipy import special
+    special = radiation.scipy_special()
     m = e * e
     return special.ellipk(m), special.ellipe(m)
 
 
 def _eccentricity(ratio):
     """e with [E/(1-e^2) - K] / [K - E] = ratio >= 1 (brentq on e)."""
+    radiation.scipy_special()           # the clear error when SciPy is missing
     from scipy import optimize
 
     def g(e):

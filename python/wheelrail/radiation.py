@@ -37,8 +37,6 @@ import functools
 import math
 
 import numpy as np
-from scipy import special
-
 from . import errors
 
 __all__ = ["Section", "rail_49e1", "circle", "efficiency", "cylinder_efficiency",
@@ -118,12 +116,23 @@ def _dedupe(verts):
     return out
 
 
+def scipy_special():
+    """scipy.special, or a clear error: the noise modules need SciPy (an
+    optional dependency of the package: pip install 'wheelrail[noise]')."""
+    try:
+        from scipy import special
+    except ImportError:  # pragma: no cover - scipy is pinned in requirements.txt
+        raise errors.WrValueError("rolling noise needs SciPy: pip install 'wheelrail[noise]'") from None
+    return special
+
+
 _GT, _GW = np.polynomial.legendre.leggauss(6)
 _ST, _SW = np.polynomial.legendre.leggauss(16)
 
 
 def _self_single(k, h):
     """int_{-h}^{h} (i/4) H0(k|s|) ds, the log singularity exact."""
+    special = scipy_special()
     h = np.asarray(h, float)[..., None]
     s = 0.5 * h * (_ST + 1)
     w = 0.5 * h * _SW
@@ -137,6 +146,7 @@ def _kernels(k, x, a, b, image_y=None):
     """S[i, j] = int_j G ds, D[i, j] = int_j dG/dn_y ds at points x (m, 2)
     by 6-point Gauss-Legendre: the free-field Green's function, or only its
     image part (ground at y = image_y)."""
+    special = scipy_special()
     d = b - a
     ln = np.hypot(d[:, 0], d[:, 1])
     n = np.column_stack([d[:, 1], -d[:, 0]]) / ln[:, None]
@@ -209,6 +219,7 @@ def efficiency(section, freqs, motion="vertical", c=C_AIR, panel_len=None, groun
 def cylinder_efficiency(ka, n):
     """Closed form for the n-th circumferential mode of an infinite
     cylinder: 2 / (pi ka |H_n'(ka)|^2) (n = 0 pulsating, 1 oscillating)."""
+    special = scipy_special()
     ka = np.asarray(ka, float)
     return 2.0 / (np.pi * ka * np.abs(special.h1vp(n, ka)) ** 2)
 

@@ -133,7 +133,8 @@ def fig_cnossos(ctx, spec=None):
     patch = cf.hertz_patch(50e3, 0.46, 0.3)
     a.semilogx(lam * 1e3, a3, "k-o", ms=3, label="CNOSSOS-EU, 50 kN, 920 mm")
     a.semilogx(lam * 1e3, cf.band_filter(lam, patch.a), color=C_WITHOUT, label="1D (Hertz pressure)")
-    a.semilogx(lam * 1e3, cf.band_filter(lam, patch.a, patch.b), color=C_WITH, label="2D (isotropic roughness)")
+    a.semilogx(lam * 1e3, cf.band_filter(lam, patch.a, patch.b), color=C_WITH,
+               label="2D (isotropic roughness)")
     a.set_xlim(lam[-1] * 1e3, 300)
     a.set_ylim(-40, 2)
     a.invert_xaxis()
@@ -158,10 +159,10 @@ def fig_cnossos(ctx, spec=None):
     panel_label(b, "(b)")
     fig.tight_layout()
     ours = res[("soft", 0.594, False)]
+    hard, soft = (cnossos.DIRECTIVE_TRACKS[("mono-block", c)] for c in ("stiff", "soft"))
     for i, fk in enumerate(f):
         rows.append([f"{fk:.0f}", fmt_fixed(res[("stiff", 0.594, False)].lh_track[i]),
-                     fmt_fixed(ours.lh_track[i]), fmt_fixed(cnossos.DIRECTIVE_TRACKS[("mono-block", "stiff")][i]),
-                     fmt_fixed(cnossos.DIRECTIVE_TRACKS[("mono-block", "soft")][i])])
+                     fmt_fixed(ours.lh_track[i]), fmt_fixed(hard[i]), fmt_fixed(soft[i])])
     mid = (f >= 400) & (f <= 2000)
     return Figure(
         "(a) Contact filter level per wavelength band for a 50 kN wheel load on a 920 mm wheel: the 1D "
