@@ -156,6 +156,17 @@ def retransform_bands(ctx, pad, bay, dampers, fmin=RETRANSFORM_BANDS[0], fmax=RE
     return wr.spectra.nominal(wr.spectra.centres(ks)), med
 
 
+def roughness_above_limit(ctx):
+    """The roughness level of Table 1's PSD minus the ISO 3095:2013 limit
+    (dB) in each band of the limit spectrum (Figure 3(b))."""
+    def compute():
+        lam, L = wr.Roughness.paper(seed=ctx.settings.seed).level_bands()
+        iso = {round(float(v), 5): float(l) for v, l in zip(*wr.Roughness.iso3095_limit())}
+        nominal = [round(float(wr.spectra.nominal(v)), 5) for v in lam]
+        return np.array([level - iso[v] for v, level in zip(nominal, L) if v in iso])
+    return _cached(ctx, ("roughness_above_limit",), compute)
+
+
 def extrema(track, x, f, G):
     """Resonances (|G| maxima) and anti-resonances (minima) of the point
     receptance at x on the grid f, refined: [(kind, f, |G|)] by frequency."""
@@ -299,6 +310,42 @@ def joint_geometry(ctx, speed):
     the joint), then 1.5 periods after the joint."""
     period = 1.0 / lumped(ctx).frequency
     return 0.1, ctx.settings.joint_periods * period * speed, 1.5 * period * speed
+
+
+#: the time steps (s) of the P1 check: P1 rises and falls within about a
+#: quarter of a millisecond, so it needs steps of tens of microseconds
+P1_STEPS = (40e-6, 20e-6)
+#: the window after the joint where P1 is sought (s): before the P2 peak
+P1_WINDOW = 1.5e-3
+
+
+def p1_study(ctx):
+    """P1 of one dipped joint (the largest angle at the middle speed): the
+    unfiltered contact-force peak within P1_WINDOW after the joint, at each
+    of P1_STEPS, and P2 of the same runs.  [(dt, step, P1 N, P2 N, t of P1 after the joint s)]."""
+    def compute():
+        s = ctx.settings
+        v = s.joint_speeds[len(s.joint_speeds) // 2]
+        a = max(s.joint_angles)
+        wheel, lt = wr.Wheel.paper(), lumped(ctx)
+        lead, ramp, tail = joint_geometry(ctx, v)
+        t_joint = (lead + ramp) / v
+        out = []
+        for dt in P1_STEPS:
+            step = DEFECT_BAY / math.ceil(DEFECT_BAY / (v * dt))
+            n = int(math.ceil((lead + 2 * ramp + tail) / step))
+            r = wr.DippedJoint(a, 2 * ramp, lead + ramp).for_wheel(wheel).sample(0.0, n, step)
+            res = defect_run(ctx, f"joint {a:g} P1", DEFECT_PAD, DEFECT_BAY, False, v, r, n * step,
+                             step=step)
+            idx = np.flatnonzero((res.t >= t_joint) & (res.t <= t_joint + P1_WINDOW))
+            q = res.contact_force
+            peaks = [i for i in idx[1:-1] if q[i] > q[i - 1] and q[i] >= q[i + 1]]
+            i = peaks[0] if peaks else None  # None: the force rises to P2 without a P1 peak
+            out.append((res.dt, step, float(q[i]) if i is not None else None,
+                        wr.impactref.p2_peak(q, res.dt, t_joint, lt.frequency),
+                        float(res.t[i] - t_joint) if i is not None else None))
+        return v, a, out
+    return _cached(ctx, ("p1_study",), compute)
 
 
 def p2_study(ctx):

@@ -27,7 +27,7 @@ import numpy as np
 
 import wheelrail as wr
 
-from . import comparison, convergence, differences, registry
+from . import comparison, conclusions, convergence, differences, registry, summary, yardstick
 from . import settings as settings_mod
 from .context import Context, build_cases
 from .figures.common import Table, fmt_seconds
@@ -74,9 +74,11 @@ class Progress:
 
 
 def environment():
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
-                              autoescape=jinja2.select_autoescape(["html", "j2"]),
-                              undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+                             autoescape=jinja2.select_autoescape(["html", "j2"]),
+                             undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
+    env.globals["verdict_class"] = yardstick.css_class  # colour classes of verdict cells
+    return env
 
 
 def run_cases(s, executor=None, workers=None, log=None):
@@ -134,14 +136,19 @@ def build_report(out_dir="build/report", quick=False, workers=None, executor=Non
         sections, sweep_seconds = _figure_sections(ctx, sweep_future, log, timings)
     t0 = time.perf_counter()
     data = comparison.load()
-    compare = [comparison.inputs_table(ctx, data), comparison.results_table(ctx, data),
-               comparison.conclusions_table(ctx, data)]
+    judged = comparison.judged_rows(ctx, data)
+    concl = conclusions.judged(ctx, data)
+    compare = [comparison.results_table(ctx, data, judged), conclusions.table(ctx, data, concl),
+               comparison.derived_table(ctx, data, judged), comparison.inputs_table(ctx, data)]
     timings.append(("published-vs-computed tables", time.perf_counter() - t0))
     t0 = time.perf_counter()
     conv_table, unconverged = convergence.table(ctx)
     length_table = convergence.record_length_table(ctx)
+    multiwheel_conv = convergence.multiwheel_table(ctx)
     timings.append(("convergence study (grid variant in this process)", time.perf_counter() - t0))
     diffs = differences.sections(ctx)
+    page_summary = summary.build(judged, concl, differences.findings(ctx, judged))
+    log("verdicts: " + ", ".join(f"{k} {v}" for k, v in page_summary["counts"].items()))
     results = ctx.results
     kernel_total = sum(r.kernel_seconds for r in results.values())
     run_total = sum(r.run_seconds for r in results.values())
@@ -159,14 +166,17 @@ def build_report(out_dir="build/report", quick=False, workers=None, executor=Non
         "title": "libwr: wheel–rail vertical vibration with rail dampers",
         "subtitle": ("A reproduction of Mazilu, Fologea & Gheți, “Wheel–Rail Vertical Vibration Due to "
                      "Random Roughness in the Presence of the Rail Dampers with Mixed Damping System”, "
-                     "Appl. Sci. 2025, 15, 10027, Figures 3–19"),
+                     f"Appl. Sci. 2025, 15, 10027: its Figures {registry.paper_range()}, and this "
+                     "report's own"),
         "doi": data["doi"],
         "quick": s.name == "quick",
         "sections": sections,
         "compare": compare,
+        "summary": page_summary,
         "differences": diffs,
         "convergence": conv_table,
         "record_length": length_table,
+        "multiwheel_convergence": multiwheel_conv,
         "converged": not unconverged,
         "settings": Table("Numerical settings", ["setting", "value"],
                           [[a, b] for a, b in s.table()]),
@@ -206,7 +216,10 @@ def build_report(out_dir="build/report", quick=False, workers=None, executor=Non
     out.mkdir(parents=True, exist_ok=True)
     path = out / "index.html"
     wr.atomicfile.write_text(path, html)  # complete or not at all, the previous page kept
-    log(f"wrote {path} ({len(html) / 1e6:.1f} MB) in {time.perf_counter() - t_start:.1f} s total")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    # the page's size and time, with the machine's load (a busy machine is slower)
+    log(f"wrote {path} ({len(html.encode('utf-8')) / 1e6:.2f} MB) in "
+        f"{time.perf_counter() - t_start:.1f} s total (load average {load:.2f} at the end)")
     return path
 
 

@@ -1,16 +1,11 @@
 """Every number of the publication beside this report's: the inputs
-(Table 1), the results of its Section 3 and its conclusions, with the
-difference and a verdict.  The publication's values are read from
-published.toml (numbers only, each with its figure); this module computes
-ours from the sweep (through reports.analysis) and formats the rows.
-
-Differences are relative for magnitudes and frequencies and in dB for
-attenuations; a difference above 5 % or 0.5 dB gets a one-line
-explanation: "within the spread over realisations" when the publication's
-value lies within two standard deviations of our seed mean (it is one
-realisation), "read off a plot" for the publication's approximate values
-within 10 %, otherwise the named reason, which points at the Differences
-section when the reason is not known.
+(Table 1), the numbers its Section 3 states (the only ones counted), and the
+consistency checks we derive (identities any code satisfies, shown as
+such).  The publication's values are read from published.toml (numbers
+only, each with its figure; ``identity`` marks a derived check); this
+module computes ours from the sweep (through reports.analysis) and judges
+every row by the one rule of reports.yardstick.  A row that differs names
+its known reason, or points at the Differences section.
 """
 from __future__ import annotations
 
@@ -22,11 +17,10 @@ import numpy as np
 
 import wheelrail as wr
 
-from . import analysis
+from . import analysis, yardstick
 from .figures.common import Table, fmt, fmt_fixed, fmt_hz
 
 PUBLISHED = Path(__file__).resolve().with_name("published.toml")
-REL_TOL, DB_TOL = 0.05, 0.5
 
 #: Known reasons for differences, by id prefix (no numbers: those are computed).
 REASONS = {
@@ -39,8 +33,11 @@ REASONS = {
                       "(see Differences; tested in Figures 20–21)",
     "steady.soft.": "unexplained: the steady-state harmonics are below the publication's "
                     "(see Differences; tested in Figures 20–21)",
-    "steady.red.": "harmonic ranges read off the publication's bar charts; ours: harmonics "
-                   "reduced by more than 1 dB",
+    "steady.red.": "harmonics inside the stated range are amplified, or its edges differ (ours: "
+                   "the harmonics the dampers change by more than the yardstick's 0.5 dB)",
+    "find.retransform": "the truncated Green's function loses the response before t = 0 (see "
+                        "Differences)",
+    "find.iso": "Table 1's PSD lies above the limit spectrum (Figure 3(b))",
     "rand.stiff.w_mean": "the Heaviside truncation's static bias (see Differences)",
     "rand.soft.w_mean": "the Heaviside truncation's static bias (see Differences)",
     "rand.": "outside the spread over realisations; not explained here (see Differences)",
@@ -83,16 +80,64 @@ def _extremum(ctx, pad, kind, lo, hi):
     return Value(ex[0][1], fmt_hz(ex[0][1])) if ex else Value(None, "–")
 
 
-def _reduced_range(ctx, pad, bay):
-    """(low, high) frequency of the rail-displacement harmonics the dampers
-    reduce by more than 1 dB (h >= 1)."""
+def _harmonic_change(ctx, pad, bay):
+    """(f_h, change in dB of the rail-displacement harmonics h >= 1 that the
+    dampers bring, positive = reduction)."""
     f, a0 = analysis.harmonics(ctx, analysis.smooth_key(ctx, pad, bay, False), "rail_displacement")
     _, a1 = analysis.harmonics(ctx, analysis.smooth_key(ctx, pad, bay, True), "rail_displacement")
-    red = 20 * np.log10(a0[1:] / a1[1:])
-    fh = f[1:][red > 1.0]
+    return f[1:], 20 * np.log10(a0[1:] / a1[1:])
+
+
+def _reduced_range(ctx, pad, bay, stated=None):
+    """(low, high) frequency of the rail-displacement harmonics the dampers
+    reduce by more than the yardstick, with the harmonics amplified by more
+    than it inside the stated range (the smooth runs have no seed spread)."""
+    f, red = _harmonic_change(ctx, pad, bay)
+    fh = f[red > yardstick.DB_TOL]
     if fh.size == 0:
         return Value(None, "none")
-    return Value((float(fh.min()), float(fh.max())), f"{fmt_hz(fh.min())}–{fmt_hz(fh.max())}")
+    lo, hi = stated if stated else (fh.min(), fh.max())
+    inside = (f >= lo / (1 + yardstick.PLOT_TOL)) & (f <= hi * (1 + yardstick.PLOT_TOL))
+    amp = [(float(x), float(-r)) for x, r in zip(f[inside], red[inside]) if r < -yardstick.DB_TOL]
+    text = f"{fmt_hz(fh.min())}–{fmt_hz(fh.max())}"
+    if amp:
+        text += "; amplified inside: " + ", ".join(f"{fmt_hz(x)} Hz +{fmt_fixed(d, 1)} dB"
+                                                   for x, d in amp)
+    v = Value((float(fh.min()), float(fh.max())), text)
+    v.amplified = amp
+    return v
+
+
+def _retransform_median(ctx):
+    """Median |Ĝ − G| / |G| (%) per band at 1–2.5 kHz, without and with dampers."""
+    meds = [analysis.retransform_bands(ctx, "stiff", 0.544, d)[1] for d in (False, True)]
+    lo = min(float(np.nanmin(m)) for m in meds) * 100
+    hi = max(float(np.nanmax(m)) for m in meds) * 100
+    return Value((lo, hi), f"{fmt_fixed(lo, 0)}–{fmt_fixed(hi, 0)} % (median per band)")
+
+
+def _retransform_low(ctx):
+    """The lowest frequency where the re-transform is within the 5 % reading
+    tolerance of the exact receptance (without dampers): below it, it departs."""
+    f, G, Gh = analysis.retransform(ctx, "stiff", 0.544, False)
+    err = np.abs(Gh - G) / np.abs(G)
+    ok = np.flatnonzero(err <= yardstick.REL_TOL)
+    if ok.size == 0:
+        return Value(None, "never within 5 %")
+    i = int(ok[0])
+    lo = f[:i]
+    return Value(float(f[i]), f"{fmt_hz(f[i])} Hz (difference {fmt_fixed(100 * err[:i].min(), 0)}–"
+                              f"{fmt_fixed(100 * err[:i].max(), 0)} % below)" if lo.size else fmt_hz(f[i]))
+
+
+def _iso_excess(ctx):
+    """(min, max) dB of the roughness level above the ISO 3095 limit, over the
+    limit's bands, with the count of bands above."""
+    ex = analysis.roughness_above_limit(ctx)
+    v = Value((float(ex.min()), float(ex.max())),
+              f"{fmt_fixed(ex.min(), 1, True)} to {fmt_fixed(ex.max(), 1, True)} dB; above in "
+              f"{int((ex > 0).sum())} of {ex.size} bands (ISO 3095:2013)")
+    return v
 
 
 def _crossing(ctx):
@@ -129,13 +174,22 @@ def _pp_at(ctx, bay, attr, speed):
     return Value(float(A.mean()), f"{fmt_fixed(A.mean(), 2, True)} ± {fmt_fixed(sd, 2)}", sd)
 
 
-def _best(ctx, bay):
+def _best(ctx, bay, stated):
+    """Our best speed (contact force, p–p band); .equal: the stated speed's
+    attenuation cannot be told from the best's by the yardstick (paired)."""
     s = ctx.settings
-    k, k2, d, half, ok = analysis.best_speed(ctx, bay, "contact_force")
+    k = analysis.best_speed(ctx, bay, "contact_force")[0]
     kw = analysis.best_speed(ctx, bay, "rail_displacement")[0]
-    text = (f"Q: {s.speeds[k]:g}, w: {s.speeds[kw]:g}"
-            + ("" if ok else f" (Q: not told apart from {s.speeds[k2]:g})"))
-    return Value(float(s.speeds[k]), text)
+    A = analysis.pp_series(ctx, bay, "contact_force")
+    v = Value(float(s.speeds[k]), f"Q: {s.speeds[k]:g}, w: {s.speeds[kw]:g}")
+    v.equal = None
+    if stated in s.speeds:
+        j = list(s.speeds).index(stated)
+        m, sd, there = yardstick.effect(A[:, k] - A[:, j])
+        v.equal = not there
+        v.text += (f" (Q at {stated:g}: {fmt_fixed(m, 2)} ± {fmt_fixed(sd, 2)} dB below the best, "
+                   + ("within" if v.equal else "beyond") + " the yardstick)") if k != j else ""
+    return v
 
 
 def _profile_stats(ctx):
@@ -156,7 +210,9 @@ def ours(ctx, item):
     i, s = item["id"], ctx.settings
     parts = i.split(".")
     if i == "rough.mean":
-        return _seeds(ctx, _profile_stats(ctx)[0], 1e6, 3)
+        v = _seeds(ctx, _profile_stats(ctx)[0], 1e6, 3)
+        v.scale = float(np.mean(_profile_stats(ctx)[1])) * 1e6  # the RMS: "≈ 0" is relative to it
+        return v
     if i == "rough.rms":
         return _seeds(ctx, _profile_stats(ctx)[1], 1e6)
     if i == "rough.band":
@@ -194,7 +250,13 @@ def ours(ctx, item):
     if i == "steady.stiff.cross":
         return _crossing(ctx)
     if parts[0] == "steady" and parts[1] == "red":
-        return _reduced_range(ctx, parts[2], 0.544 if parts[3] == "544" else 0.594)
+        return _reduced_range(ctx, parts[2], 0.544 if parts[3] == "544" else 0.594, item["value"])
+    if i == "find.retransform":
+        return _retransform_median(ctx)
+    if i == "find.retransform_low":
+        return _retransform_low(ctx)
+    if i == "find.iso":
+        return _iso_excess(ctx)
     if parts[0] == "rand":
         pad, q = parts[1], parts[2]
         if q == "res":
@@ -215,7 +277,7 @@ def ours(ctx, item):
     if i.startswith("speed.best."):
         bay = 0.544 if parts[2] == "544" else 0.594
         if len(parts) == 3:
-            return _best(ctx, bay)
+            return _best(ctx, bay, item["value"])
         return _pp_at(ctx, bay, "contact_force" if parts[3] == "q" else "rail_displacement",
                       item["speed"])
     raise KeyError(f"published result {i!r}: no computation for it")
@@ -223,73 +285,126 @@ def ours(ctx, item):
 
 # ---------------------------------------------------------------- rows
 def _difference(item, v):
-    """(text, exceeds the tolerance?)."""
-    pub = item["value"]
+    """(difference text, agrees by the yardstick?)."""
+    pub, unit, approx = item["value"], item["unit"], item.get("approx", False)
     if v.value is None:
         return "–", False
+    if item.get("near_zero"):  # a mean that should vanish: small against the RMS
+        return (f"{fmt_fixed(100 * abs(v.value) / v.scale, 1)} % of the RMS",
+                abs(v.value) <= yardstick.REL_TOL * v.scale)
+    if item.get("kind") == "statement":  # "close": within the reading tolerance of zero
+        lo, hi = v.value if isinstance(v.value, tuple) else (v.value, v.value)
+        tol = yardstick.DB_TOL if unit == "dB" else 100 * yardstick.REL_TOL
+        worst = max(abs(lo), abs(hi))
+        return f"{fmt_fixed(worst, 1)} {unit} at worst (tolerance {tol:g} {unit})", worst <= tol
+    if item["id"] == "steady.stiff.cross":
+        lo, hi = v.value
+        tol = yardstick.bound(pub, unit)
+        inside = lo - tol <= pub <= hi + tol
+        return ("stated value inside ours" if inside else "stated value outside ours"), inside
+    if item["id"].startswith("speed.best.") and item["id"].count(".") == 2:
+        same = v.value == pub or bool(getattr(v, "equal", False))
+        return (f"{v.value - pub:+g} m/s".replace("-", "−")), same
     if isinstance(pub, list) or isinstance(v.value, tuple):
         p = pub if isinstance(pub, list) else [pub, pub]
         o = v.value if isinstance(v.value, tuple) else (v.value, v.value)
-        if item["id"] == "steady.stiff.cross":
-            inside = o[0] <= p[0] <= o[1]
-            return ("consistent" if inside else "outside"), not inside
-        rel = [(a - b) / b for a, b in zip(o, p)]
-        return (" / ".join(f"{100 * r:+.1f} %".replace("-", "−") for r in rel),
-                max(abs(r) for r in rel) > REL_TOL)
-    if item["unit"] == "dB":
-        d = v.value - pub
-        return f"{fmt_fixed(d, 2, True)} dB", abs(d) > DB_TOL
+        rel = [(x - y) / y for x, y in zip(o, p)]
+        ok = all(yardstick.agrees(x, y, unit, approx=approx) for x, y in zip(o, p))
+        ok &= not getattr(v, "amplified", None)
+        return " / ".join(f"{100 * r:+.1f} %".replace("-", "−") for r in rel), ok
+    ok = yardstick.agrees(v.value, pub, unit, v.sd, approx)
+    if unit == "dB":
+        return f"{fmt_fixed(v.value - pub, 2, True)} dB", ok
     if pub == 0:
-        return f"{v.value - pub:+.3g}", True
-    if item["id"] == "rough.mean":  # a mean near zero: the absolute difference is what matters
-        d = v.value - pub
-        return f"{fmt_fixed(d, 2, True)} μm", abs(d) > 2 * (v.sd or 0)
-    rel = (v.value - pub) / pub
-    return f"{100 * rel:+.1f} %".replace("-", "−"), abs(rel) > REL_TOL
+        return f"{v.value - pub:+.3g}", ok
+    return f"{100 * (v.value - pub) / pub:+.1f} %".replace("-", "−"), ok
 
 
-def _verdict(item, v, exceeds):
-    if v.value is None:
-        return "not computed in this preset"
-    if not exceeds:
-        return "agrees"
-    pub = item["value"]
-    if v.sd and not isinstance(pub, list) and abs(v.value - pub) <= 2 * v.sd:
-        return "within the spread over realisations (± 2 s.d.)"
-    if item.get("approx") and not isinstance(pub, list) and abs(v.value - pub) <= 0.1 * abs(pub):
-        return "agrees within the reading of a plot (≈, 10 %)"
+def _bound_text(item, v):
+    """The yardstick's bound for this row, in words."""
+    pub, unit = item["value"], item["unit"]
+    if v.value is None or isinstance(pub, list) or item.get("kind") == "statement":
+        return "reading tolerance" + (" (≈, 10 %)" if item.get("approx") else "")
+    b = yardstick.bound(pub, unit, v.sd, item.get("approx", False))
+    spread = v.sd and yardstick.SPREAD * v.sd >= yardstick.tolerance(pub, unit, item.get("approx"))
+    return f"± {fmt(b, 2)} {unit}".rstrip() + (" (2 s.d.)" if spread else "")
+
+
+def _reason(item, ok):
+    if ok:
+        return ""
     for prefix, reason in REASONS.items():
         if item["id"].startswith(prefix):
             return reason
-    return "differs; not explained here (see Differences)"
+    return "not explained here (see Differences)"
 
 
 def _pub_text(item):
+    if item.get("kind") == "statement":
+        return f"“{item['claim']}” (no number)"
     v = item["value"]
     text = "–".join(f"{x:g}" for x in v) if isinstance(v, list) else f"{v:g}"
     return ("≈ " if item.get("approx") else "") + text
 
 
-def results_table(ctx, data=None):
-    """The published-vs-computed table of Section 3's results."""
+def row_id(item) -> str:
+    return "row-" + item["id"].replace(".", "-")
+
+
+def judged_rows(ctx, data=None):
+    """[(item, ours, difference text, agrees?)] for every published result."""
     data = data or load()
-    rows, flagged = [], 0
+    out = []
     for item in data["result"]:
         v = ours(ctx, item)
-        diff, exceeds = _difference(item, v)
-        verdict = _verdict(item, v, exceeds)
-        flagged += verdict not in ("agrees",)
+        diff, ok = _difference(item, v)
+        out.append((item, v, diff, ok if v.value is not None else None))
+    return out
+
+
+def results_table(ctx, data=None, judged=None):
+    """The numbers the publication states (identities left out): the only
+    rows the verdict counts take."""
+    judged = judged or judged_rows(ctx, data)
+    rows, ids = [], []
+    n = len(ctx.settings.seeds)
+    for item, v, diff, ok in judged:
+        if item.get("identity"):
+            continue
         unit = item["unit"]
+        verdict = "not computed in this preset" if ok is None else yardstick.verdict(ok)
         rows.append([item["source"], item["quantity"] + (f" ({unit})" if unit else ""),
                      _pub_text(item) + (f" [{item['note']}]" if item.get("note") else ""), v.text,
-                     diff, verdict])
-    n = len(ctx.settings.seeds)
+                     diff, _bound_text(item, v), verdict, _reason(item, ok is not False)])
+        ids.append(row_id(item))
+    agree = sum(r[6] == yardstick.AGREES for r in rows)
     return Table("Every number of the publication beside this report's", [
         "source", "quantity", "publication", f"this report (± s.d. over {n} seeds)", "difference",
-        "verdict"], rows,
-        note=f"Differences above {100 * REL_TOL:g} % or {DB_TOL:g} dB carry a verdict. "
+        "agrees within", "verdict", "why it differs"], rows, row_ids=ids,
+        note=f"{agree} of {len(rows)} stated numbers and statements agree. {yardstick.RULE} "
              "≈: a value the publication reads off its own plot. Attenuation: the largest over the "
-             "bands named, seed mean (band in brackets).")
+             "bands named, seed mean (band in brackets). Frequency ranges: the harmonics the "
+             "dampers reduce by more than 0.5 dB, and those they amplify by more than 0.5 dB "
+             "inside the stated range (a range with an amplified harmonic inside differs).")
+
+
+def derived_table(ctx, data=None, judged=None):
+    """The consistency checks: identities any code satisfies (not counted)."""
+    judged = judged or judged_rows(ctx, data)
+    rows, ids = [], []
+    for item, v, diff, ok in judged:
+        if not item.get("identity"):
+            continue
+        rows.append([item["source"], item["quantity"], _pub_text(item), v.text, diff,
+                     item["identity"], "holds" if ok else ("–" if ok is None else "fails")])
+        ids.append(row_id(item))
+    return Table("Consistency checks (identities, not counted as agreement)",
+                 ["source", "quantity", "publication", "this report", "difference",
+                  "why it must hold", "check"], rows, row_ids=ids,
+                 note="Numbers that follow from the inputs or from another row whatever the "
+                      "dynamics (V/l, Q₀, the wavenumber range, the band of a stated frequency), "
+                      "and two ratios the publication does not state but its numbers imply; "
+                      "judged by the same yardstick, shown so that a failure would be seen.")
 
 
 # ---------------------------------------------------------------- inputs
@@ -348,111 +463,3 @@ def inputs_table(ctx, data=None):
                  ["parameter", "publication", "used here", "unit", "check"], rows,
                  note=f"ρS = {used['rail mass per length m']:.2f} kg/m, printed rounded. The time step is "
                       "the report's travel per step at 60 m/s (a preset with a coarser step differs).")
-
-
-# ---------------------------------------------------------------- conclusions
-def conclusions_table(ctx, data=None):
-    """The publication's six conclusions, each checked against our numbers."""
-    data = data or load()
-    s = ctx.settings
-    n = len(s.seeds)
-    att = {}
-    for pad in ("stiff", "soft"):
-        for bay in (0.544, 0.594):
-            for attr in ("rail_displacement", "contact_force"):
-                c, A = analysis.attenuation_seeds(ctx, pad, bay, attr)
-                att[(pad, bay, attr)] = analysis.stats(A)
-    nominal = wr.spectra.nominal(c)
-    rows = []
-    by_n = {c_["n"]: c_ for c_ in data["conclusion"]}
-
-    # 1: the band where the dampers act (|A| >= 0.5 dB in w or Q, both bays)
-    ranges, ok1 = [], True
-    for pad, key in (("stiff", "stiff_from"), ("soft", "soft_from")):
-        act = np.zeros(nominal.size, bool)
-        for bay in (0.544, 0.594):
-            for attr in ("rail_displacement", "contact_force"):
-                act |= np.abs(att[(pad, bay, attr)][0]) >= 1.0
-        idx = np.flatnonzero(act)
-        if idx.size:
-            lo, hi = nominal[idx[0]], nominal[idx[-1]]
-            ranges.append(f"{pad}: {lo:g}–{hi:g} Hz")
-            want = by_n[1][key]
-            ok1 &= (want[0] / 1.26 <= lo <= want[1] * 1.26) and hi >= by_n[1]["up_to"] / 1.26 ** 2
-        else:
-            ranges.append(f"{pad}: nowhere")
-            ok1 = False
-    pub1 = (f"stiff from {by_n[1]['stiff_from'][0]:g}–{by_n[1]['stiff_from'][1]:g} Hz, soft from "
-            f"{by_n[1]['soft_from'][0]:g}–{by_n[1]['soft_from'][1]:g} Hz, to nearly {by_n[1]['up_to']:g} Hz")
-    rows.append(["1", by_n[1]["claim"], pub1, "; ".join(ranges) + " (bands with |A| ≥ 1 dB)",
-                 "reproduced" if ok1 else "not reproduced"])
-
-    def peak(pad, bay, attr):
-        mean, sd, _ = att[(pad, bay, attr)]
-        k = int(np.argmax(mean))
-        return mean[k], sd[k], nominal[k]
-
-    # 2: stiff: significant reduction (peak > 1 dB and > 2 s.d., both quantities and bays)
-    pk = {(p, b, a): peak(p, b, a) for p in ("stiff", "soft") for b in (0.544, 0.594)
-          for a in ("rail_displacement", "contact_force")}
-    ok2 = all(pk[("stiff", b, a)][0] > max(1.0, 2 * pk[("stiff", b, a)][1])
-              for b in (0.544, 0.594) for a in ("rail_displacement", "contact_force"))
-    ev2 = ", ".join(f"{'w' if a == 'rail_displacement' else 'Q'} {b} m: {fmt_fixed(pk[('stiff', b, a)][0], 1, True)} dB"
-                    for b in (0.544, 0.594) for a in ("rail_displacement", "contact_force"))
-    rows.append(["2", by_n[2]["claim"], "–", f"largest mean attenuation, stiff: {ev2}",
-                 "reproduced" if ok2 else "not reproduced"])
-    # 3: soft: much smaller (less than half of stiff's peak, each bay and quantity)
-    ok3 = all(pk[("soft", b, a)][0] < 0.5 * pk[("stiff", b, a)][0]
-              for b in (0.544, 0.594) for a in ("rail_displacement", "contact_force"))
-    ev3 = ", ".join(f"{'w' if a == 'rail_displacement' else 'Q'} {b} m: {fmt_fixed(pk[('soft', b, a)][0], 1, True)} dB"
-                    for b in (0.544, 0.594) for a in ("rail_displacement", "contact_force"))
-    rows.append(["3", by_n[3]["claim"], "–", f"largest mean attenuation, soft: {ev3}",
-                 "reproduced" if ok3 else "not reproduced (soft not below half of stiff)"])
-    # 4: largest with the long bay
-    ok4 = all(pk[(p, 0.594, a)][0] > pk[(p, 0.544, a)][0]
-              for p in ("stiff", "soft") for a in ("rail_displacement", "contact_force"))
-    part4 = sum(pk[(p, 0.594, a)][0] > pk[(p, 0.544, a)][0]
-                for p in ("stiff", "soft") for a in ("rail_displacement", "contact_force"))
-    rows.append(["4", by_n[4]["claim"], "–",
-                 f"the long bay's peak is larger in {part4} of 4 (pad, quantity) pairs",
-                 "reproduced" if ok4 else ("partly reproduced" if part4 >= 2 else "not reproduced")])
-    # 5: slight amplification of Q at the lower edge (below the band of largest reduction)
-    amp = []
-    for p in ("stiff", "soft"):
-        for b in (0.544, 0.594):
-            mean, sd, _ = att[(p, b, "contact_force")]
-            kmax = int(np.argmax(mean))
-            k = int(np.argmin(mean[:kmax])) if kmax > 0 else 0
-            amp.append((p, b, -mean[k], nominal[k], sd[k]))
-    ok5 = all(a[2] > 2 * a[4] and a[2] > 0.2 for a in amp)
-    rows.append(["5", by_n[5]["claim"], "–",
-                 "largest increase of Q below the band of largest reduction: " + ", ".join(
-                     f"{p} {b} m: {fmt_fixed(x, 1)} dB at {f:g} Hz" for p, b, x, f, _ in amp),
-                 "reproduced" if ok5 else "not reproduced in every case"])
-    # 6: effectiveness peaks at some speed, then falls
-    ev6, ok6 = [], True
-    for b in (0.544, 0.594):
-        k, k2, d, half, dist = analysis.best_speed(ctx, b, "contact_force")
-        A = analysis.pp_series(ctx, b, "contact_force").mean(axis=0)
-        falls = k < len(s.speeds) - 1 and A[-1] < A[k]
-        interior = 0 < k < len(s.speeds) - 1
-        ok6 &= interior and falls
-        ev6.append(f"{b} m: best {s.speeds[k]:g} m/s"
-                   + ("" if dist else f" (not told apart from {s.speeds[k2]:g})")
-                   + (", lower above" if falls else ""))
-    rows.append(["6", by_n[6]["claim"], "–", "; ".join(ev6) + " (contact force, p–p band)",
-                 "reproduced" if ok6 else
-                 "not reproduced as stated (the maximum is at the lowest speed or indistinct)"])
-    # Section 3.4: Q attenuated more than w at the p-p band, every speed and bay
-    for claim in data.get("claim", []):
-        A = {(b, a): analysis.pp_series(ctx, b, a).mean(axis=0) for b in (0.544, 0.594)
-             for a in ("rail_displacement", "contact_force")}
-        pairs = [(b, v) for b in (0.544, 0.594) for v in range(len(s.speeds))]
-        more = sum(A[(b, "contact_force")][v] > A[(b, "rail_displacement")][v] for b, v in pairs)
-        rows.append([claim["source"], claim["claim"], "–",
-                     f"Q above w at the p–p band in {more} of {len(pairs)} (bay, speed) pairs",
-                     "reproduced" if more == len(pairs) else
-                     ("partly reproduced" if more > len(pairs) // 2 else "not reproduced")])
-    return Table("The publication's conclusions, checked one by one",
-                 ["#", "claim (paraphrased)", "publication", f"this report (seed mean over {n})",
-                  "verdict"], rows)

@@ -159,3 +159,24 @@ def _fmt(v):
 
 def _change(c, rel):
     return (f"{100 * c:+.2f} %" if rel else f"{c:+.3f} dB").replace("-", "−")
+
+
+def multiwheel_table(ctx):
+    """The several-wheels section's resolution (4 mm, 5 kHz) against a finer
+    one: the bogie's interaction effect per band, judged by the yardstick."""
+    from . import multiwheel as mw, yardstick
+    c, coarse, fine, (st, fm), (st2, fm2) = mw.convergence(ctx)
+    labels = wr.spectra.labels(c)
+    d = coarse - fine
+    k = int(np.argmax(np.abs(d)))
+    ok = bool(np.all(np.abs(d) <= yardstick.DB_TOL))
+    rows = [[labels[i], fmt_fixed(coarse[i], 2, True), fmt_fixed(fine[i], 2, True),
+             fmt_fixed(d[i], 2, True)] for i in range(len(c))]
+    return Table(f"Several wheels: the bogie's interaction effect on its leading wheel (contact "
+                 f"force, stiff pad with dampers, seed {ctx.settings.seed}) at the section's "
+                 f"resolution ({st * 1e3:g} mm, {fm:g} Hz) and at {st2 * 1e3:g} mm, {fm2:g} Hz",
+                 ["band (Hz)", "effect (dB)", "finer (dB)", "change (dB)"], rows, collapsed=True,
+                 note=f"Largest change {fmt_fixed(d[k], 2, True)} dB at {labels[k]} Hz: "
+                      + ("within" if ok else "beyond") + f" the yardstick's {yardstick.DB_TOL:g} dB, "
+                      "so the section's resolution is " + ("converged" if ok else "not converged")
+                      + " for the interaction effect.")

@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
+import wheelrail as wr
+
 from . import analysis, comparison
+from . import multiwheel as mw
 from .context import case_key
 from .figures.common import Table, fmt, fmt_fixed
 
@@ -33,6 +36,81 @@ def _static_bias(ctx):
                       f"mean over {len(ctx.settings.seeds)})", ["V (m/s)", "mean (μm)", "excess over static"],
                       speed_rows)
     return [tab, speed_tab], out, (min(excess), max(excess), excess[0], excess[-1])
+
+
+def _passivity(ctx):
+    """{track name: (largest margin / |A00|, at Hz)} of the bogie's rail
+    coupling with the truncated tables (Figure 29(c)), and the causal ones."""
+    out = {}
+    data = mw.runs(ctx)
+    for (pad, dmp), d in data.items():
+        c = wr.spectra.centres(wr.spectra.band_numbers(31.5, 1600.0))
+        for tag, dd in (("", d), (", causal tables", d.get("causal"))):
+            if dd is None:
+                continue
+            f, mg = mw.rail_margin(ctx, dd, c)
+            k = int(np.argmax(mg))
+            out[f"{pad}, {'with' if dmp else 'without'} dampers{tag}"] = (float(mg[k]), float(f[k]))
+    return out
+
+
+def _passivity_section(ctx):
+    margins = _passivity(ctx)
+    feeding = {k: v for k, v in margins.items() if v[0] > 0}
+    rows = [[k, fmt(m, 3), fmt(f, 4), "no" if m > 0 else "yes"] for k, (m, f) in margins.items()]
+    text = (f"With two wheels on one rail the truncated method's coupling between them is not "
+            f"passive on {sum('causal' not in k for k in feeding)} of "
+            f"{sum('causal' not in k for k in margins)} tracks "
+            + (f"({', '.join(f'{k}: margin {fmt(m, 3)} |A₀₀| at {fmt(f, 4)} Hz' for k, (m, f) in feeding.items())})"
+               if feeding else "") +
+            ": the rail can feed energy into the wheels' loop, which the publication's single "
+            "wheel never meets. The cause is the Heaviside truncation of the hysteretic damping's "
+            "non-causal response, the same that biases the static part; the causal tables "
+            "(g_c(t) = H(t)(g(t) − g(−t))) are passive. Figure 29(c) plots the margins.")
+    return {"id": "diff-passivity", "title": "Several wheels: the truncated method is not passive",
+            "text": [text], "tables": [Table("Largest passivity margin of the bogie's rail coupling",
+                                             ["track", "largest margin / |A₀₀|", "at (Hz)", "passive"],
+                                             rows)]}, feeding, margins
+
+
+def findings(ctx, judged):
+    """[(sentence with its number, anchor)]: what this project found against
+    or beyond the publication."""
+    by_id = {item["id"]: (item, v) for item, v, _, _ in judged}
+    out = []
+    _, v = by_id["find.retransform"]
+    out.append((f"Figure 7: the re-transformed receptance differs from Eq. 8 by {v.text} in the "
+                "1–2.5 kHz bands, where the dampers act; the publication calls it quite close",
+                "row-find-retransform"))
+    _, v = by_id["find.retransform_low"]
+    out.append((f"Figure 7: the re-transform first comes within 5 % of Eq. 8 at {v.text}, not "
+                "only below 20 Hz as the publication says", "row-find-retransform_low"))
+    _, v = by_id["find.iso"]
+    lo, hi = v.value
+    out.append((f"Figure 3(b): Table 1's roughness level minus the ISO 3095 limit is "
+                f"{fmt_fixed(lo, 1, True)} to {fmt_fixed(hi, 1, True)} dB per band ({v.text.split('; ')[1]}); "
+                "the publication calls it very close to the maximum allowed", "row-find-iso"))
+    bias = {p: _static_bias_pct(ctx, p) for p in ("stiff", "soft")}
+    out.append((f"The Heaviside truncation biases the mean rail displacement by "
+                f"{fmt_fixed(bias['stiff'], 1, True)} % (stiff) and {fmt_fixed(bias['soft'], 1, True)} % "
+                "(soft) above the static deflection, and the publication's means carry the same "
+                "bias", "diff-static"))
+    _, feeding, margins = _passivity_section(ctx)
+    truncated = [k for k in margins if "causal" not in k]
+    out.append((f"Several wheels: the truncated method's rail coupling is not passive on "
+                f"{sum(k in feeding for k in truncated)} of {len(truncated)} tracks "
+                f"({', '.join(k for k in truncated if k in feeding)}); the causal tables are "
+                "passive", "diff-passivity"))
+    readings = ctx.cache.get("readings_outcome")
+    if readings:
+        out.append((readings, "fig21"))
+    return out
+
+
+def _static_bias_pct(ctx, pad):
+    r = ctx.results[case_key(pad, 0.544, False, ctx.settings.speed, "smooth")]
+    w = float(r.rail_displacement[ctx.steady(r)].mean())
+    return 100 * (w / analysis.static_deflection(ctx.track(pad, 0.544, False)) - 1)
 
 
 def sections(ctx):
@@ -64,9 +142,10 @@ def sections(ctx):
          "text": ["The rail deflection under the wheel is the convolution of the contact-force history "
                   "with the Green's function from the force's position at the earlier time to the wheel's "
                   "position now, g(Vt, Vτ, t − τ). The publication's Eq. 16 prints the fixed-point "
-                  "function g(Vt, Vt, t − τ); only the moving-source form reproduces its own results, so "
-                  "the printed form is taken as a misprint. The kernel table is exact for a bay holding a "
-                  "whole number of steps."], "tables": []},
+                  "function g(Vt, Vt, t − τ). The project runs both (Figure 21): "
+                  + ctx.cache.get("eq16_sentence", "the fixed-point run is in Figure 21") +
+                  "; the moving-source form is kept for the paper cases. The kernel table is exact "
+                  "for a bay holding a whole number of steps."], "tables": []},
         {"id": "diff-static", "title": "The Heaviside truncation's static bias",
          "text": [f"Dropping the response the hysteretic model predicts before t = 0 changes the static "
                   f"part of g: on a smooth rail the mean rail displacement exceeds the static deflection "
@@ -101,6 +180,7 @@ def sections(ctx):
                   "The spread over realisations (error bars) and the convergence table bound what the "
                   "roughness realisation and the numerical settings can contribute to these three."],
          "tables": []},
+        _passivity_section(ctx)[0],
         {"id": "explaining-differences", "title": "Explaining the remaining differences",
          "text": ["Whether a physically plausible track explains them is tested in the section "
                   "“Why our numbers differ from the publication's” (Figures 20 and 21, listed in the "

@@ -246,3 +246,38 @@ def rail_margin(ctx, data, centres):
     f = np.geomspace(centres[0] / 1.12, min(centres[-1] * 1.12, MARGIN_F_MAX), 400)
     A = ml.rail_from_tables(ks.tables(), 2, ks.dt, f)
     return f, ml.passivity_margin(A) / np.abs(A[:, 0, 0])
+
+
+#: the refinement of the section's convergence check: step halved, grid doubled
+REFINE = 2.0
+
+
+def convergence(ctx, pad="stiff", dampers=True):
+    """The bogie's interaction effect on its leading wheel's contact force
+    per band at the section's resolution and at REFINE times finer step and
+    higher grid limit (the one-wheel reference refined alike), on a track
+    where the bogie is stable: (centres, effect coarse dB, effect fine dB,
+    (step, f_max) coarse, (step, f_max) fine)."""
+    def compute():
+        s = ctx.settings
+        step, f_max, memory = resolution(s)
+        veh = vehicles(s)
+        track = ctx.track(pad, BAY, dampers)
+        data = runs(ctx)[(pad, dampers)]
+        lead = veh["bogie"].leading
+        c, coarse = effect(ctx, data, "bogie", lead, "contact_force")
+        fine_step, fine_f = step / REFINE, f_max * REFINE
+        ks = KernelSet(track, veh["bogie"].offsets, speed=s.speed, step=fine_step, memory=memory,
+                       f_max=fine_f)
+        rough = roughness(ctx)
+        two = simulate_train(track, veh["bogie"], speed=s.speed, roughness=rough,
+                             length=s.rough_length, kernel_set=ks)
+        one = simulate_train(track, veh["one wheel"], speed=s.speed, roughness=rough,
+                             length=s.rough_length, kernel_set=_subset(ks, [0]))
+        _, ms = bands(ctx, two, lead, "contact_force")
+        _, ms1 = bands(ctx, one, 0, "contact_force")
+        return c, coarse, 10 * np.log10(ms / ms1), (step, f_max), (fine_step, fine_f)
+    key = ("multiwheel-convergence", pad, dampers)
+    if key not in ctx.cache:
+        ctx.cache[key] = compute()
+    return ctx.cache[key]

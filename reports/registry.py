@@ -15,7 +15,12 @@ from __future__ import annotations
 
 import dataclasses
 import time
+import tomllib
+from pathlib import Path
 from typing import Callable
+
+#: The publication's panel layout, figure by figure (letters and contents).
+PANELS = Path(__file__).resolve().with_name("panels.toml")
 
 #: (id, title, needs the sweep, introduction), in page order.
 SECTIONS = (
@@ -110,11 +115,17 @@ def figure(number: str, section: str, title: str, **params):
     return deco
 
 
+def _number_key(s):
+    """Numbered figures in numeric order, then the others (D1, ...) as registered."""
+    return (0, int(s.number), 0) if s.number.isdigit() else (1, 0, _REGISTRY.index(s))
+
+
 def specs() -> list:
-    """Every registered figure in page order (section, then registration)."""
+    """Every registered figure in page order: section, then figure number
+    (so that a module's registration order never shows as 25, 22, 23)."""
     from . import figures  # noqa: F401  (importing the modules registers them)
     order = {sid: i for i, sid in enumerate(SECTION_IDS)}
-    return sorted(_REGISTRY, key=lambda s: (order[s.section], _REGISTRY.index(s)))
+    return sorted(_REGISTRY, key=lambda s: (order[s.section], *_number_key(s)))
 
 
 def spec(number: str) -> FigureSpec:
@@ -123,3 +134,23 @@ def spec(number: str) -> FigureSpec:
             return s
     raise KeyError(f"figure {number!r}: not in the report (figures: "
                    f"{', '.join(s.number for s in specs())})")
+
+
+def panel_layout() -> dict:
+    """{figure number: [panel contents]} of the publication (panels.toml);
+    the panel letters are a, b, c, ... in that order."""
+    with open(PANELS, "rb") as fh:
+        return {k: v["panels"] for k, v in tomllib.load(fh)["fig"].items()}
+
+
+def paper_figures() -> list:
+    """The registered figures that reproduce one of the publication's
+    (those its panel layout lists), in page order."""
+    layout = panel_layout()
+    return [s.number for s in specs() if s.number in layout]
+
+
+def paper_range() -> str:
+    """'3–19': the span of the publication's figures this report reproduces."""
+    nums = sorted(int(n) for n in paper_figures())
+    return f"{nums[0]}–{nums[-1]}" if nums else "none"

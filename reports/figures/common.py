@@ -68,13 +68,18 @@ _NUMERIC = re.compile(r"^[+−-]?[\d.]+(×10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)?(
 @dataclasses.dataclass
 class Table:
     """A table of formatted strings.  `collapsed` tables are put in a
-    <details> element (long band-by-band listings)."""
+    <details> element (long band-by-band listings); `row_ids` (optional, one
+    per row) are the rows' anchors, for links from the summary."""
 
     caption: str
     columns: list
     rows: list
     note: str = ""
     collapsed: bool = False
+    row_ids: list = None
+
+    def row_id(self, i) -> str:
+        return self.row_ids[i] if self.row_ids else ""
 
     @property
     def align(self) -> list:
@@ -94,14 +99,17 @@ class Image:
 
     uri: str
     csv: str
+    #: the panel letters in reading order ("a", "b", ...), each once: a panel
+    #: may span two axes (a magnitude over its phase)
+    panels: tuple = ()
 
     def __str__(self) -> str:
         return self.uri
 
     #: CSV text above this many bytes is offered gzip-compressed (.csv.gz):
     #: the long spectra and Green's functions would otherwise make the page
-    #: several times heavier than its images.
-    GZIP_ABOVE = 200_000
+    #: several times heavier than its images (gzip keeps about a third).
+    GZIP_ABOVE = 20_000
 
     @property
     def csv_gzip(self) -> bool:
@@ -160,10 +168,61 @@ def png_uri(fig) -> Image:
     """The figure as a PNG data URI (reproducible bytes: no Software tag)
     with the data of every curve, bar set and error bar it draws as CSV."""
     csv = plotted_data(fig)
+    panels = panel_letters(fig)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
     plt.close(fig)
-    return Image("data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii"), csv)
+    return Image("data:image/png;base64," + base64.b64encode(_palette_png(buf.getvalue())).decode("ascii"),
+                 csv, panels)
+
+
+#: colours of the page's PNGs: line plots on white need far fewer than the
+#: 16.7 M of RGB; a palette of 128 keeps the antialiased edges and makes the
+#: images about a third of the size (deterministic: median cut, no dither)
+PALETTE = 128
+
+
+def _palette_png(png: bytes) -> bytes:
+    from PIL import Image as PILImage
+    im = PILImage.open(io.BytesIO(png)).convert("RGB")
+    q = im.quantize(colors=PALETTE, method=PILImage.Quantize.MEDIANCUT, dither=PILImage.Dither.NONE)
+    out = io.BytesIO()
+    q.save(out, format="PNG", optimize=True)
+    return out.getvalue()
+
+
+_LETTER = re.compile(r"^\(([a-z])\)")
+
+
+def panel_letters(fig) -> tuple:
+    """The letters of the panel titles "(a) ...", in the axes' order (row by
+    row), each once."""
+    out = []
+    for ax in fig.axes:
+        m = _LETTER.match(ax.get_title(loc="left") or ax.get_title())
+        if m and m.group(1) not in out:
+            out.append(m.group(1))
+    return tuple(out)
+
+
+def _panel_name(ax) -> str:
+    """The panel's title, else what it plots (its axis labels)."""
+    title = ax.get_title(loc="left") or ax.get_title()
+    if title:
+        return title
+    xl, yl = ax.get_xlabel(), ax.get_ylabel()
+    return f"{yl} against {xl}" if xl and yl else (yl or xl or "inset")
+
+
+def _series_name(label, ax, count) -> str:
+    """A curve's legend label, else its panel's y quantity (numbered when a
+    panel has several unlabelled curves): never matplotlib's _child0 or
+    _nolegend_ placeholders."""
+    if label and not label.startswith("_"):
+        return label
+    base = ax.get_ylabel() or "curve"
+    count[base] = count.get(base, 0) + 1
+    return base if count[base] == 1 else f"{base} ({count[base]})"
 
 
 def plotted_data(fig) -> str:
@@ -172,10 +231,10 @@ def plotted_data(fig) -> str:
     out = io.StringIO()
     w = csv.writer(out, lineterminator="\n")
     w.writerow(["panel", "series", "x_label", "y_label", "x", "y", "y_err"])
-    for k, ax in enumerate(fig.axes):
-        panel = ax.get_title(loc="left") or ax.get_title() or f"axes {k + 1}"
+    for ax in fig.axes:
+        panel = _panel_name(ax)
         xl, yl = ax.get_xlabel(), ax.get_ylabel()
-        errs, names = {}, {}
+        errs, names, count = {}, {}, {}
         for cont in ax.containers:
             if isinstance(cont, ErrorbarContainer) and cont.lines[0] is not None:
                 seg = cont.lines[2][0].get_segments() if cont.lines[2] else []
@@ -183,23 +242,24 @@ def plotted_data(fig) -> str:
                 names[id(cont.lines[0])] = cont.get_label()  # errorbar labels the container
             elif isinstance(cont, BarContainer):
                 for r in cont.patches:
-                    w.writerow([panel, cont.get_label(), xl, yl, _num(r.get_x() + r.get_width() / 2),
+                    w.writerow([panel, _series_name(cont.get_label(), ax, {}), xl, yl, _num(r.get_x() + r.get_width() / 2),
                                 _num(r.get_height()), ""])
         for line in ax.get_lines():
             x, y = np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
-            label = names.get(id(line), line.get_label())
             if x.size == 0 or line.get_transform() != ax.transData:
                 continue  # reference lines (axhline, axvline) are in axes coordinates
+            label = _series_name(names.get(id(line), line.get_label()), ax, count)
             e = errs.get(id(line), [])
             for i in range(x.size):
-                w.writerow([panel, label.lstrip("_"), xl, yl, _num(x[i]), _num(y[i]),
+                w.writerow([panel, label, xl, yl, _num(x[i]), _num(y[i]),
                             _num(e[i]) if i < len(e) else ""])
         for coll in ax.collections:
             if isinstance(coll, LineCollection) and coll.get_label() and not any(
                     isinstance(c, ErrorbarContainer) and coll in c.lines[2] for c in ax.containers):
                 for s_ in coll.get_segments():
                     if len(s_) == 2 and s_[0][0] == s_[1][0]:
-                        w.writerow([panel, coll.get_label().lstrip("_"), xl, yl, _num(s_[0][0]),
+                        w.writerow([panel, _series_name(coll.get_label(), ax, count), xl, yl,
+                                    _num(s_[0][0]),
                                     _num(s_[1][1]), ""])
     return out.getvalue()
 
@@ -220,6 +280,25 @@ def band_axis(ax, centres, labels, every=1):
     ax.set_xticklabels(labels[::every], rotation=90)
     lo, hi = centres[0] / 10 ** 0.06, centres[-1] * 10 ** 0.06
     ax.set_xlim(lo, hi)
+
+
+#: m/s: 160 km/h, about the highest speed of lines laid with 49E1 rail (faster
+#: lines use 60E1); the model runs beyond it, the page marks where
+SERVICE_SPEED_49E1 = 160.0 / 3.6
+
+
+def mark_service_speed(ax):
+    """Shade the speeds above SERVICE_SPEED_49E1 on a speed axis."""
+    lo, hi = ax.get_xlim()
+    if hi > SERVICE_SPEED_49E1:
+        ax.axvspan(SERVICE_SPEED_49E1, hi, color="0.9", zorder=0, lw=0)
+        ax.text(SERVICE_SPEED_49E1, 0.02, " beyond 160 km/h on 49E1", transform=ax.get_xaxis_transform(),
+                fontsize=6.5, color="0.35", va="bottom")
+        ax.set_xlim(lo, hi)
+
+
+SERVICE_NOTE = ("Shaded: speeds above 160 km/h ({:.1f} m/s), beyond those of lines laid with 49E1 "
+                "rail (faster lines use 60E1): model results, not service cases.").format(SERVICE_SPEED_49E1)
 
 
 def mark_sleepers(ax, bay, x_max, label=True):

@@ -14,7 +14,8 @@ import numpy as np
 
 from .. import analysis
 from ..registry import figure
-from .common import C_WITH, C_WITHOUT, Figure, Table, fmt, new_figure, panel_label, png_uri
+from .common import (C_WITH, C_WITHOUT, SERVICE_NOTE, Figure, Table, fmt, mark_service_speed,
+                     new_figure, panel_label, png_uri)
 from .readings import _pct
 
 
@@ -90,7 +91,21 @@ def fig_validation(ctx, spec):
                      fmt(ltc.stiffness * 1e-6, 4), fmt(ltc.damping * 1e-3, 4), fmt(ltc.frequency, 4)],
                     ["British Rail (Jenkins et al. 1974, as usually quoted)", "245", "150", "55.4", "–"]],
                    note="K_t = 1/Re G(0); M_t and C_t make K_t − M_t ω² + iωC_t equal to 1/G at "
-                        "ω² = K_t/(M_u + M_t), M_u = 800 kg (the wheel): wr.impactref.lumped_track.")
+                        "ω² = K_t/(M_u + M_t), M_u = 800 kg (the wheel): wr.impactref.lumped_track."
+                        + _negative_mass_note(lt, ltc))
+    v1, a1, p1 = analysis.p1_study(ctx)
+    p1_tab = Table(f"P1 of one dipped joint ({a1 * 1e3:g} mrad at {v1:g} m/s, one case): the first "
+                   f"peak of the unfiltered contact force within {analysis.P1_WINDOW * 1e3:g} ms "
+                   "after the joint, at two time steps",
+                   ["Δt (μs)", "step (mm)", "P1 (kN)", "P1 after the joint (ms)", "P2 (kN)"],
+                   [[fmt(dt * 1e6, 3), fmt(st * 1e3, 3), fmt(q1 * 1e-3, 4) if q1 else "no peak",
+                     fmt(t1 * 1e3, 3) if t1 is not None else "–", fmt(q2 * 1e-3, 4)]
+                    for dt, st, q1, q2, t1 in p1])
+    p1_text = (f" P1 (one case, {a1 * 1e3:g} mrad at {v1:g} m/s, steps of "
+               f"{p1[0][0] * 1e6:g} and {p1[-1][0] * 1e6:g} μs): "
+               + (f"{fmt(p1[-1][2] * 1e-3, 4)} kN, {fmt(p1[-1][4] * 1e3, 2)} ms after the joint, "
+                  f"changing by {_pct(p1[-1][2] / p1[0][2] - 1)} with the step halved"
+                  if p1[-1][2] and p1[0][2] else "no peak before P2 at these steps") + ".")
     caption = (
         f"(a) The contact-force fluctuation over a 1 μm deep, 0.5 m long cosine dip at "
         f"{s.dip_speed:g} m/s (the run minus the smooth run with the same kernel) against the "
@@ -115,11 +130,25 @@ def fig_validation(ctx, spec):
         f"{fmt(lt.stiffness * 1e-6, 3)} MN/m. With the British Rail track (stiffer, less damped) "
         f"the formula gives {fmt(rows[-1]['formula_br'] * 1e-3, 3)} kN at the largest case instead "
         f"of {fmt(rows[-1]['formula'] * 1e-3, 3)} kN: the track parameters, not the formula, set "
-        f"P2.")
-    return Figure(caption, uri, [tab, lt_tab],
+        f"P2." + p1_text)
+    return Figure(caption, uri, [tab, lt_tab, p1_tab],
                   summary=f"Shallow dip within {100 * max(e[0] for e in errs.values()):.1f} % of "
                           f"the linear solution; dipped-joint P2 {_pct(min(dev))} to "
                           f"{_pct(max(dev))} of the Jenkins formula")
+
+
+def _negative_mass_note(*tracks):
+    """A lumped track's mass comes out negative when the receptance at the
+    P2 frequency is stiffer than K_t alone would be: the formula then
+    takes M_t < 0 at face value (sqrt(M_u/(M_u + M_t)) > 1), which the note
+    says instead of hiding."""
+    neg = [lt for lt in tracks if lt.mass < 0]
+    if not neg:
+        return ""
+    return (" A negative M_t (" + ", ".join(f"{fmt(lt.mass, 3)} kg" for lt in neg) + ") is no "
+            "physical mass: the track's dynamic stiffness at the matching frequency exceeds K_t, "
+            "so the fit needs −M_t ω² > 0; the formula is fed it as it is, which raises its "
+            "√(M_u/(M_u + M_t)) above 1, and is then an extrapolation of the lumped model.")
 
 
 #: the speeds (m/s) of Figure 22's force histories (those of the sweep)
@@ -246,6 +275,8 @@ def fig_flat_speed(ctx, spec):
     b.set_ylabel("loss of contact per passage (ms)")
     b.legend(loc="upper right", fontsize=7)
     panel_label(b, "(b) loss of contact")
+    for axis in (a, b):
+        mark_service_speed(axis)
     fig.tight_layout()
     uri = png_uri(fig)
     sweep_tab = Table(f"The flats against speed ({s.flat_revolutions} passages per run, stiff pad, "
@@ -270,6 +301,10 @@ def fig_flat_speed(ctx, spec):
                       for v, p, m in zip(rose["speeds_m_per_s"], rose["peak_force_n"],
                                          rose["min_force_n"])])
     sh, ro = found["sharp"], found["rounded"]
+    # ROSE below ours, at the speeds both ran (quoted from these two tables)
+    below = [1 - p / sh[1][list(sh[0]).index(x)] for x, p in zip(rv, rp) if x in list(sh[0])]
+    rose_text = (f"its peaks are {100 * min(below):.1f}–{100 * max(below):.1f} % below ours at the "
+                 f"{len(below)} speeds both ran" if below else "no speed in common with ours")
     low = [analysis.flat_lumped(ctx, "rounded", x)[0] for x in ro[0] if x <= 10.0]
     ours_low = [p for x, p in zip(ro[0], ro[1]) if x <= 10.0]
     dev = [o / (q * 1e-3) - 1 for o, q in zip(ours_low, low)]
@@ -281,7 +316,7 @@ def fig_flat_speed(ctx, spec):
         f"the comparison is with the shape every study reports, with references computed "
         f"here and with the peer code ROSE run once on the same case (squares: its stored peaks "
         f"over one passage, ours being the largest of {s.flat_revolutions}; it keeps contact at "
-        f"5 m/s and loses it from 10 m/s as we do, and its peaks are 1-15 % below ours, "
+        f"5 m/s and loses it from 10 m/s as we do, and {rose_text}, "
         f"docs/validation_defects.md). The shape is there: a low-speed peak set by the flat's geometry (the kink of the "
         f"sharp flat's path; the worn flat's curvature), loss of contact from "
         f"{sh[4]:g} m/s (sharp) and {ro[4]:g} m/s (worn) on — the geometric estimates, where a "
@@ -292,7 +327,7 @@ def fig_flat_speed(ctx, spec):
         f"rail's local mass, which the lumped track lacks, so it is no reference there. A rigid rail "
         f"is no reference here: its undamped wheel-on-Hertz-spring keeps bouncing after a loss of "
         f"contact. (b) Loss of contact per passage. The step table shows the peak and the loss "
-        f"duration converged at the report's step.")
+        f"duration converged at the report's step. {SERVICE_NOTE}")
     conv_dev = max(abs(p["peak_force"] / ref["peak_force"] - 1) for _, _, p in conv)
     return Figure(caption, uri, [sweep_tab, conv_tab, rose_tab],
                   summary=f"Contact lost from {sh[4]:g} m/s (sharp) and {ro[4]:g} m/s (worn); the "
@@ -347,6 +382,8 @@ def fig_flat_dampers(ctx, spec):
                 ["pad", "dampers", "peak (kN)", "first impact after the flat's centre (ms)",
                  "minimum (kN)", "losses of contact", "loss duration (ms)"], rows)
     i1 = int(np.argmin(np.abs(f - f_rev)))
+    env = np.interp(h * f_rev, f, amp)
+    env_peak = float(h[int(np.argmax(env))] * f_rev)  # where the plotted envelope peaks
     change = {pad: peaks[(pad, True)]["peak_force"] / peaks[(pad, False)]["peak_force"] - 1
               for pad in ("stiff", "soft")}
     soft_vs_stiff = peaks[("soft", False)]["peak_force"] / peaks[("stiff", False)]["peak_force"] - 1
@@ -355,8 +392,8 @@ def fig_flat_dampers(ctx, spec):
         f"stiff and the soft pads, without and with the rail dampers. The dampers change the peak by "
         f"{_pct(change['stiff'])} (stiff pads) and {_pct(change['soft'])} (soft pads): the impact "
         f"lasts a fraction of a millisecond, shorter than a period of the dampers' mass-spring "
-        f"systems, which act on the ringing after it. The pads matter more: the soft pads give "
-        f"{_pct(soft_vs_stiff)}, because the rail, statically deflected more on them, springs up "
+        f"systems, which act on the ringing after it. In this one case the pads matter more: the "
+        f"soft pads give {_pct(soft_vs_stiff)} (one flat at one speed, not a general rule), because the rail, statically deflected more on them, springs up "
         f"behind the unloading wheel and keeps contact down to the path's kink (first impact "
         f"{fmt(late[('soft', False)], 2)} ms after the flat's centre), which then strikes with the "
         f"full velocity change V L/R; on the stiff pads contact is lost before the kink and the "
@@ -364,8 +401,9 @@ def fig_flat_dampers(ctx, spec):
         f"contact force over {s.flat_revolutions} whole revolutions (rectangular window): the flat "
         f"excites every harmonic of the revolution frequency V/(2πR) = {f_rev:.2f} Hz "
         f"(first harmonic {fmt(amp[i1] * 1e-3, 3)} kN), their envelope shaped by the wheel–track "
-        f"system (the P2 resonance near {analysis.lumped(ctx).frequency:.0f} Hz and the contact "
-        f"resonance), beside the sleeper-passing harmonics V/l.")
+        f"system: it peaks at {env_peak:.0f} Hz, above the lumped track's P2 frequency "
+        f"{analysis.lumped(ctx).frequency:.0f} Hz (the flat's short impact excites the rail's "
+        f"local modes more than the P2 mode), beside the sleeper-passing harmonics V/l.")
     return Figure(caption, uri, [tab],
                   summary=f"Rail dampers change the flat's peak force by {_pct(change['stiff'])} "
                           f"(stiff) and {_pct(change['soft'])} (soft pads) at {v:g} m/s")

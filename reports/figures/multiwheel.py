@@ -71,9 +71,9 @@ def _causal_note(ctx, data, table):
             f"truncated model's by {fmt_fixed(dq, 1)} dB (the damping law's share).")
 
 
-def _mark_unstable(ax):
-    ax.text(0.02, 0.97, "×: unstable (see the caption)", transform=ax.transAxes, fontsize=7,
-            va="top")
+def _mark_omitted(ax, causal):
+    ax.text(0.02, 0.97, "unstable runs omitted (tables)" + ("; black: causal tables" if causal else ""),
+            transform=ax.transAxes, fontsize=7, va="top")
 
 
 def _instability_note(ctx, data):
@@ -91,7 +91,8 @@ def _instability_note(ctx, data):
             "(Figure 29c): the time-domain model truncates the hysteretic damping's Green's "
             "function to t ≥ 0 (Figure 7), which between wheels a few metres apart, where only "
             "the rail's loss factor damps the waves, feeds energy into the wheels' loop; this is "
-            "an artefact of the damping law, not a prediction, and those curves are not results.")
+            "an artefact of the damping law, not a prediction: those runs are not plotted (their "
+            "numbers stay in the tables, marked unstable).")
 
 
 def _resolution_note(s):
@@ -119,8 +120,17 @@ def fig_spectra(ctx, spec):
             for config in mw.CONFIGS:
                 res = d["runs"][config]
                 bad = mw.unstable(ctx, d, config)
-                if bad and config == "bogie":
-                    _mark_unstable(a)
+                if bad:  # an artefact, not a result: its numbers stay in the table
+                    if config == "bogie":
+                        _mark_omitted(a, "causal" in d)
+                    if config == "bogie" and "causal" in d:
+                        cres = d["causal"]["runs"]["bogie"]
+                        for i in mw.shown_wheels(cres.vehicle):
+                            c, ms = mw.bands(ctx, cres, i, attr)
+                            a.plot(c, 10 * np.log10(ms / ref ** 2), color="0.1", marker="^", ms=3,
+                                   lw=1.2, ls="-" if i == cres.vehicle.leading else "--",
+                                   label=mw.wheel_label("bogie", cres.vehicle, i) + ", causal tables")
+                    continue
                 for i in mw.shown_wheels(res.vehicle):
                     c, ms = mw.bands(ctx, res, i, attr)
                     a.plot(c, 10 * np.log10(ms / ref ** 2),
@@ -184,18 +194,19 @@ def fig_effect(ctx, spec):
                 res = d["runs"][config]
                 bad = mw.unstable(ctx, d, config)
                 if bad and config == "bogie":
-                    _mark_unstable(a)
+                    _mark_omitted(a, "causal" in d)
                 for i in mw.shown_wheels(res.vehicle):
                     c, e = mw.effect(ctx, d, config, i, attr)
                     lin = mw.linear_effect(ctx, d, config, i, attr, c)
+                    table[(pad, attr, config, i)] = (e, lin, bad)
+                    if bad:  # an artefact, not a result: in the table only
+                        continue
                     st = _style(config, res.vehicle, i, bad)
                     name = mw.wheel_label(config, res.vehicle, i)
                     a.plot(c, e, label=name + " (run)", **st)
                     a.plot(c, lin, color=st["color"], ls=":" if st["ls"] == "-" else "-.", lw=0.9,
                            label=name + " (linear)")
-                    if not bad:
-                        diffs.append(e - lin)
-                    table[(pad, attr, config, i)] = (e, lin, bad)
+                    diffs.append(e - lin)
             if "causal" in d:
                 cd = d["causal"]
                 for i in mw.shown_wheels(cd["runs"]["bogie"].vehicle):
@@ -362,10 +373,16 @@ def fig_where(ctx, spec):
     b.set_xlabel(f"decay over {spacing:g} m (dB)")
     b.set_ylabel("|interaction effect| on Q (dB)")
     panel_label(b, "(b) bogie, leading wheel")
+    lo, hi = b.get_ylim()
+    b.set_ylim(lo / 8, hi)  # room for the legend below the points
+    b.legend(fontsize=6, loc="lower left")
     m.axhline(0, color="0.3", lw=0.7)
     m.set_xlabel("frequency (Hz)")
     m.set_ylabel("passivity margin / |A₀₀|")
     panel_label(m, f"(c) passivity, {spacing:g} m")
+    lo, hi = m.get_ylim()
+    m.set_ylim(lo - 0.9 * (hi - lo), hi)  # room for the legend below the curves
+    m.legend(fontsize=6, loc="lower left")
     fig.tight_layout()
     uri = png_uri(fig)
     allx = np.concatenate([p[0] for p in points])

@@ -10,7 +10,7 @@ import wheelrail as wr
 
 from .. import analysis
 from ..registry import figure
-from .common import (BAY_COLOR, C_WITH, C_WITHOUT, PAD_STYLE, QMAP, QUANTITIES, Figure, Table,
+from .common import (BAY_COLOR, C_WITH, C_WITHOUT, QMAP, QUANTITIES, Figure, Table,
                      band_axis, fmt, fmt_fixed, new_figure, panel_label, png_uri, pm)
 
 
@@ -92,7 +92,7 @@ def fig_bands(ctx, spec):
                            lw=1.0, elinewidth=0.8)
             band_axis(a, c, wr.spectra.labels(c))
             a.set_ylabel(f"level ({lname})")
-            panel_label(a, f"({'abcdef'[row + 3 * col]}) {label}, {pad} pad")
+            panel_label(a, f"({'abcdef'[2 * row + col]}) {label}, {pad} pad")
             if row == 2:
                 a.set_xlabel("one-third-octave band (Hz)")
             u, sc = ("μm", 1e6) if ref == 1e-6 else ("N", 1.0)
@@ -117,7 +117,7 @@ def fig_bands(ctx, spec):
                              for i in range(len(c))], collapsed=True))
     sd_all = np.concatenate([levels[k][1] for k in levels])
     return Figure(f"Levels of the mean square per one-third-octave band ({span}) of the rail "
-                  "displacement, wheel displacement and contact force, stiff (a–c) and soft (d–f) pads: "
+                  "displacement, wheel displacement and contact force, stiff (a, c, e) and soft (b, d, f) pads: "
                   f"mean over {n} roughness realisations, bars ± one standard deviation of a single "
                   f"{s.rough_length:g} m run; {wr.spectra.estimator(s.window, s.segment)}.", uri, tables,
                   summary=f"Band levels vary by {fmt_fixed(np.median(sd_all), 2)} dB (median standard "
@@ -128,27 +128,31 @@ def fig_bands(ctx, spec):
 def fig16(ctx, spec=None):
     s = ctx.settings
     configs = [(p, b) for p in ("stiff", "soft") for b in (0.544, 0.594)]
-    # panels: (a) rail displacement, (b) contact force
-    fig, ax = new_figure(1, 2, height=3.8, sharey=True)
+    # the publication's panels: rows rail displacement, contact force;
+    # columns stiff, soft pads; both bays in each panel
+    fig, ax = new_figure(2, 2, height=6.4, sharey=True, sharex=True)
     att = {}
     c = None
-    for col, attr in enumerate(("rail_displacement", "contact_force")):
-        a = ax[0][col]
-        for k, (pad, bay) in enumerate(configs):
-            c, A = analysis.attenuation_seeds(ctx, pad, bay, attr)
-            mean, sd, half = analysis.stats(A)
-            att[(pad, bay, attr)] = (mean, sd, half)
-            shift = 10 ** (0.012 * (k - 1.5))  # side by side within the band
-            a.errorbar(c * shift, mean, yerr=sd, ls=PAD_STYLE[pad], marker="o" if pad == "stiff" else "s",
-                       ms=3, color=BAY_COLOR[bay], label=f"{pad} pad, bay {bay} m", capsize=1.5,
-                       elinewidth=0.7, lw=1.0)
-        a.axhline(0, color="0.3", lw=0.7)
-        band_axis(a, c, wr.spectra.labels(c))
-        a.set_xlabel("one-third-octave band (Hz)")
-        panel_label(a, f"({'ab'[col]}) {QMAP[attr][1]}")
-    ax[0][0].set_ylabel("attenuation by the dampers (dB)")
-    fig.tight_layout(rect=(0, 0, 1, 0.9))
-    fig.legend(*ax[0][0].get_legend_handles_labels(), loc="upper center", ncol=4, frameon=False)
+    for row, attr in enumerate(("rail_displacement", "contact_force")):
+        for col, pad in enumerate(("stiff", "soft")):
+            a = ax[row][col]
+            for k, bay in enumerate((0.544, 0.594)):
+                c, A = analysis.attenuation_seeds(ctx, pad, bay, attr)
+                mean, sd, half = analysis.stats(A)
+                att[(pad, bay, attr)] = (mean, sd, half)
+                shift = 10 ** (0.012 * (k - 0.5))  # side by side within the band
+                a.errorbar(c * shift, mean, yerr=sd, ls="-", marker="o" if k == 0 else "s",
+                           ms=3, color=BAY_COLOR[bay], label=f"bay {bay} m", capsize=1.5,
+                           elinewidth=0.7, lw=1.0)
+            a.axhline(0, color="0.3", lw=0.7)
+            band_axis(a, c, wr.spectra.labels(c))
+            if row == 1:
+                a.set_xlabel("one-third-octave band (Hz)")
+            if col == 0:
+                a.set_ylabel("attenuation (dB)")
+            panel_label(a, f"({'abcd'[2 * row + col]}) {QMAP[attr][1]}, {pad} pads")
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.legend(*ax[0][0].get_legend_handles_labels(), loc="upper center", ncol=2, frameon=False)
     uri = png_uri(fig)
     labels = wr.spectra.labels(c)
     n = len(s.seeds)
@@ -172,8 +176,8 @@ def fig16(ctx, spec=None):
                              for i in range(len(c))], collapsed=True))
     best = max(summary, key=lambda r: float(r[5].split(" ±")[0].replace("−", "-")))
     return Figure("A = 10 log₁₀(X²_without / X²_with) per one-third-octave band of the rail displacement "
-                  "(a) and the contact force (b), stiff and soft pads, both bays (positive: the dampers "
-                  f"reduce the quantity); mean over {n} roughness realisations (the same with and without "
+                  "(a, b) and the contact force (c, d), stiff (a, c) and soft (b, d) pads, both bays in "
+                  f"each panel (positive: the dampers reduce the quantity); mean over {n} roughness realisations (the same with and without "
                   "dampers), bars ± one standard deviation; markers of one band are drawn side by side.",
                   uri, tables,
                   summary=f"At the pinned–pinned band the largest mean attenuation is {best[5]} dB "

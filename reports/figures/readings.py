@@ -27,7 +27,7 @@ import numpy as np
 
 import wheelrail as wr
 
-from .. import analysis, comparison
+from .. import analysis, comparison, untried, yardstick
 from ..registry import figure
 from .common import C_WITH, C_WITHOUT, Figure, Table, fmt, fmt_hz, new_figure, panel_label, png_uri
 from .explain import BAY, _case, _largest, _mean_w, _with_sleeper
@@ -122,9 +122,57 @@ def _run(ctx):
                 jobs.append((analysis.smooth_key(ctx, "stiff", BAY, False, v), _case(ctx, t)))
             jobs.append((analysis.rough_key(ctx, "stiff", BAY, d, variant=v),
                          _case(ctx, t, "rough")))
+    # the damper readings: with dampers only, against Table 1's run without
+    for k, (_, t) in untried.damper_readings(ctx.track("stiff", BAY, True)).items():
+        v = "reading.damper." + k
+        jobs.append((analysis.rough_key(ctx, "stiff", BAY, True, variant=v), _case(ctx, t, "rough")))
+        ctx.results[analysis.rough_key(ctx, "stiff", BAY, False, variant=v)] = \
+            ctx.results[analysis.rough_key(ctx, "stiff", BAY, False)]
     todo = [(k, c) for k, c in jobs if k not in ctx.results]
     for (k, _), r in zip(todo, wr.sweep([c for _, c in todo])):
         ctx.results[k] = r
+    # Eq. 16 as printed: the fixed-point kernel, smooth rail
+    key = analysis.smooth_key(ctx, "stiff", BAY, False, EQ16)
+    if key not in ctx.results:
+        base = ctx.track("stiff", BAY, False)
+        case = _case(ctx, base)
+        _, fp, checks = untried.fixed_point_kernel(case, base)
+        ctx.results[key] = case.run(kernel=fp, track=base)
+        ctx.cache["eq16_checks"] = checks
+
+
+#: the variant key of Eq. 16's run
+EQ16 = "reading.eq16"
+
+
+def _damper_table(ctx, items, base_att):
+    """The damper readings' largest attenuations (stiff, 0.544 m, seed
+    ``settings.seed``) against Table 1's and the publication's."""
+    ids = ("att.stiff.544.w", "att.stiff.544.q")
+    pub = [items[i]["value"] for i in ids]
+    sd = [comparison.ours(ctx, items[i]).sd for i in ids]
+    rows = [["publication"] + [fmt(v, 3) for v in pub] + ["–", "–"],
+            ["Table 1 (the paper case)"] + [fmt(v, 3) for v in base_att] + ["×1", "–"]]
+    found = {}
+    for k, (label, t) in untried.damper_readings(ctx.track("stiff", BAY, True)).items():
+        v = "reading.damper." + k
+        att = [_largest(ctx, attr, *items[i]["bands"], v)
+               for i, attr in zip(ids, ("rail_displacement", "contact_force"))]
+        ok = all(yardstick.agrees(a, p, "dB", sd_) for a, p, sd_ in zip(att, pub, sd))
+        found[k] = (label, att, ok)
+        rows.append([label] + [fmt(a, 3) for a in att]
+                    + [f"×{att[1] / base_att[1]:.2f}",
+                       "explains the miss" if ok else "does not explain the miss"])
+    tab = Table("The rail-damper readings: largest attenuation in the pinned–pinned bands "
+                f"(stiff pad, bay {BAY} m, seed {ctx.settings.seed}; the harmonics of the smooth "
+                "rail have no dampers, so these readings cannot change them)",
+                ["reading", "rail displacement (dB)", "contact force (dB)",
+                 "contact force / Table 1", "verdict (yardstick, the seed spread of Fig. 16)"],
+                rows, note="Per damper: Table 1's values for one of a pair of dampers per bay on "
+                           "each rail (masses and stiffnesses doubled, frequencies kept); per "
+                           "track: one damper's values shared by the two rails (halved); quarter: "
+                           "Table 1's damper at l/4 instead of mid-span.")
+    return tab, found
 
 
 #: bays of the truncated support rows (a receptance of one costs milliseconds)
@@ -159,18 +207,20 @@ def fig_readings(ctx, spec):
     rows, found = [], {}
     w_base = _mean_w(ctx, analysis.smooth_key(ctx, "stiff", BAY, False)) * 1e6
     all_rows = [("", "Table 1 (the paper case)", base)] + \
-        [(k, label, t) for k, (label, t) in readings.items()]
+        [(k, label, t) for k, (label, t) in readings.items()] + \
+        [("eq16", "Eq. 16 as printed: fixed-point kernel g(Vt, Vt, t − τ)", base)]
     for k, label, t in all_rows:
         key = analysis.smooth_key(ctx, "stiff", BAY, False, "reading." + k if k else "")
         q = analysis.harmonics(ctx, key, "contact_force")[1][1:3] * 1e-3
         w = _mean_w(ctx, key) * 1e6
         feats = wr.receptance_features(t)
-        att = [_largest(ctx, attr, *items[i]["bands"], "reading." + k if k else "")
-               for i, attr in zip(att_ids, ("rail_displacement", "contact_force"))]
+        att = [float("nan"), float("nan")] if k == "eq16" else \
+            [_largest(ctx, attr, *items[i]["bands"], "reading." + k if k else "")
+             for i, attr in zip(att_ids, ("rail_displacement", "contact_force"))]
         found[k] = (q[0] / pub_q[0], q[1] / pub_q[1], w / w_base - 1, *att)
         rows.append([label, fmt(q[0], 4), fmt(q[1], 4), f"×{found[k][0]:.3f}",
-                     f"×{found[k][1]:.3f}", fmt(w, 4), _pct(found[k][2]), fmt(att[0], 3),
-                     fmt(att[1], 3)]
+                     f"×{found[k][1]:.3f}", fmt(w, 4), _pct(found[k][2]),
+                     fmt(att[0], 3) if k != "eq16" else "not run", fmt(att[1], 3) if k != "eq16" else "not run"]
                     + [fmt_hz(feats[n].f_hz) if n in feats else "–" for n in FEATURE_NAMES])
     rows.insert(0, ["publication", fmt(pub_q[0], 4), fmt(pub_q[1], 4), "×1", "×1",
                     fmt(pub_w, 4) + " (rough rail)", "–"] + [fmt(items[i]["value"], 3)
@@ -249,6 +299,31 @@ def fig_readings(ctx, spec):
     verdict = (f"{', '.join(explained)} reproduce{'s' if len(explained) == 1 else ''} the "
                "publication's harmonics with its means" if explained else
                "no reading reproduces the publication's harmonics while keeping its means")
+    # Eq. 16 as printed, and the damper readings
+    q1, q2, dw = found["eq16"][:3]
+    eq16_ok = ok["eq16"]
+    i_err, q_err = ctx.cache.get("eq16_checks", (float("nan"), float("nan")))
+    eq16_text = (f"Eq. 16 as printed (the fixed-point kernel g(Vt, Vt, t − τ), run by the project "
+                 f"through wr.Kernel.from_table) gives Q₁ ×{q1:.2f} and Q₂ ×{q2:.2f} of the "
+                 f"publication's harmonics (×{q1 / found[''][0]:.2f} and ×{q2 / found[''][1]:.2f} of "
+                 f"the moving source's) and moves the mean rail displacement by {_pct(dw)}: it "
+                 + ("explains" if eq16_ok else "does not explain") + " the harmonics' miss and "
+                 "breaks the means that the moving source reproduces (its table: lag 0 the moving "
+                 f"table's; the same quadrature gives libwr's moving table within {100 * q_err:.2g} %, "
+                 f"the phase spline is within {i_err:.1g} of the exact row)")
+    d_tab, d_found = _damper_table(ctx, items, found[""][3:5])
+    d_ok = [lab for lab, _, good in d_found.values() if good]
+    damper_text = ("The damper readings: " + "; ".join(
+        f"{lab}: {fmt(att[0], 3)} / {fmt(att[1], 3)} dB" for lab, att, _ in d_found.values())
+        + (f" — {', '.join(d_ok)} reach{'es' if len(d_ok) == 1 else ''} the publication's "
+           "attenuation" if d_ok else " — none reaches the publication's attenuation by the "
+           "yardstick, so the damper reading does not explain the stiff-pad attenuation miss"))
+    ctx.cache["readings_outcome"] = f"{eq16_text}. {damper_text}."
+    ctx.cache["eq16_sentence"] = (f"as printed it gives Q₁ ×{q1:.2f} and Q₂ ×{q2:.2f} of the "
+                                  f"publication's harmonics and moves the mean rail displacement by "
+                                  f"{_pct(dw)}, so it "
+                                  + ("explains" if eq16_ok else "does not explain")
+                                  + " the harmonics' miss")
     caption = (f"Receptance of the alternative readings of the support model beside Table 1. "
                f"Table 1 gives Q₁ ×{found[''][0]:.2f} and Q₂ ×{found[''][1]:.2f} of the "
                f"publication's harmonics and a largest damper attenuation of "
@@ -258,7 +333,7 @@ def fig_readings(ctx, spec):
                f"is {readings[best][0]} (Q₁ ×{found[best][0]:.2f}, Q₂ ×{found[best][1]:.2f}). {finite_text} Verdict (harmonics within "
                f"{100 * HARMONIC_TOL:g} %, mean within {100 * MEAN_TOL:g} %): {verdict}. The "
                "attenuations are of one roughness realisation, the paper cases' spread over "
-               "realisations (Figure 16) bounds their scatter.")
-    return Figure(caption, uri, [tab, f_tab],
+               f"realisations (Figure 16) bounds their scatter. {eq16_text}. {damper_text}.")
+    return Figure(caption, uri, [tab, d_tab, f_tab],
                   summary=f"{verdict[0].upper()}{verdict[1:]} (closest: {readings[best][0]}, Q₁ "
                           f"×{found[best][0]:.2f}, Q₂ ×{found[best][1]:.2f} of the publication's)")

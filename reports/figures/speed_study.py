@@ -12,10 +12,12 @@ import wheelrail as wr
 
 from .. import analysis
 from ..registry import figure
-from .common import (BAY_COLOR, QMAP, Figure, Table, band_axis, fmt, fmt_fixed, new_figure,
-                     panel_label, png_uri, pm)
+from .common import (QMAP, SERVICE_NOTE, Figure, Table, band_axis, fmt, fmt_fixed, mark_service_speed,
+                     new_figure, panel_label, png_uri, pm)
 
 PAD = "stiff"
+#: Figure 19's colours: one per quantity (both in each bay's panel)
+ATTR_COLOR = {"rail_displacement": "#1f5fa8", "contact_force": "#d4541b"}
 BAYS = (0.544, 0.594)
 ATTRS = ("rail_displacement", "contact_force")
 
@@ -45,7 +47,7 @@ def fig17(ctx, spec=None):
                            label=f"{v:g} m/s" + (", with dampers" if d else ""))
             band_axis(a, c, wr.spectra.labels(c))
             a.set_ylabel(f"level ({lname})")
-            panel_label(a, f"({'abcd'[2 * j + i]}) {QMAP[attr][1]}, bay {bay} m")
+            panel_label(a, f"({'abcd'[2 * i + j]}) {QMAP[attr][1]}, bay {bay} m")
             if i == 1:
                 a.set_xlabel("one-third-octave band (Hz)")
         for v in s.speeds:
@@ -67,8 +69,8 @@ def fig17(ctx, spec=None):
     tab = Table(f"RMS in the 31.5–1600 Hz bands, stiff pads (seed {s.seed})",
                 ["bay (m)", "V (m/s)", "w without (μm)", "w with (μm)", "Q without (N)", "Q with (N)"], rows)
     return Figure("One-third-octave levels of the rail displacement and the contact force for each speed "
-                  f"(colour), without (solid) and with (dashed) dampers, bays {BAYS[0]} m (a, b) and "
-                  f"{BAYS[1]} m (c, d); roughness seed {s.seed}.", uri, [tab],
+                  f"(colour), without (solid) and with (dashed) dampers, bays {BAYS[0]} m (a, c) and "
+                  f"{BAYS[1]} m (b, d); roughness seed {s.seed}.", uri, [tab],
                   summary=f"The RMS contact force without dampers rises from {rows[0][4]} N at "
                           f"{s.speeds[0]:g} m/s to {rows[len(s.speeds) - 1][4]} N at {s.speeds[-1]:g} m/s "
                           f"(bay {BAYS[0]} m)")
@@ -97,7 +99,7 @@ def fig18(ctx, spec=None):
                            label=f"{v:g} m/s", lw=0.9, elinewidth=0.6, capsize=1.2)
             a.axhline(0, color="0.3", lw=0.7)
             band_axis(a, c, wr.spectra.labels(c))
-            panel_label(a, f"({'abcd'[2 * j + i]}) {QMAP[attr][1]}, bay {bay} m")
+            panel_label(a, f"({'abcd'[2 * i + j]}) {QMAP[attr][1]}, bay {bay} m")
             if j == 0:
                 a.set_ylabel("attenuation (dB)")
             if i == 1:
@@ -129,7 +131,7 @@ def fig18(ctx, spec=None):
                                  for i in range(len(c))], collapsed=True))
     sd_all = np.concatenate([att[k][1] for k in att])
     return Figure("Attenuation per one-third-octave band of the rail displacement and the contact force "
-                  f"for each speed, bays {BAYS[0]} m (a, b) and {BAYS[1]} m (c, d): mean over {n} "
+                  f"for each speed, bays {BAYS[0]} m (a, c) and {BAYS[1]} m (b, d): mean over {n} "
                   "roughness realisations, bars ± one standard deviation; markers of one band side by "
                   "side.", uri, tables,
                   summary=f"The attenuation per band varies by {fmt_fixed(np.median(sd_all), 2)} dB "
@@ -141,24 +143,27 @@ def fig19(ctx, spec=None):
     s = ctx.settings
     fig, ax = new_figure(1, 2, height=3.6, sharey=True)
     series = {}
-    for j, attr in enumerate(ATTRS):
+    # the publication's panels: one per bay, both quantities in each
+    for j, bay in enumerate(BAYS):
         a = ax[0][j]
-        for k, bay in enumerate(BAYS):
-            nominal = ctx.pinned_pinned(bay)[1]
+        nominal = ctx.pinned_pinned(bay)[1]
+        for k, attr in enumerate(ATTRS):
             A = analysis.pp_series(ctx, bay, attr)
             mean, sd, half = analysis.stats(A)
             series[(bay, attr)] = (mean, sd, half)
             v = np.array(s.speeds) + 0.6 * (k - 0.5)
-            a.errorbar(v, mean, yerr=sd, fmt="o-", color=BAY_COLOR[bay], capsize=2.5,
-                       label=f"bay {bay} m, {nominal:g} Hz band")
+            colour = ATTR_COLOR[attr]
+            a.errorbar(v, mean, yerr=sd, fmt="o-", color=colour, capsize=2.5, label=QMAP[attr][1])
             kb = analysis.best_speed(ctx, bay, attr)[0]
-            a.plot([v[kb]], [mean[kb]], "*", color=BAY_COLOR[bay], ms=11, label="_best")
+            a.plot([v[kb]], [mean[kb]], "*", color=colour, ms=11, label=f"best speed, {QMAP[attr][1]}")
         a.set_xlabel("wheel speed V (m/s)")
-        panel_label(a, f"({'ab'[j]}) {QMAP[attr][1]}")
+        panel_label(a, f"({'ab'[j]}) bay {bay} m, {nominal:g} Hz band")
+        mark_service_speed(a)
     ax[0][0].set_ylabel("attenuation at the pinned–pinned band (dB)")
     fig.tight_layout(rect=(0, 0, 1, 0.9))
     hs, ls = ax[0][0].get_legend_handles_labels()
-    fig.legend(hs, ls, loc="upper center", ncol=2, frameon=False)
+    keep = [i for i, lab in enumerate(ls) if not lab.startswith("best")]
+    fig.legend([hs[i] for i in keep], [ls[i] for i in keep], loc="upper center", ncol=2, frameon=False)
     uri = png_uri(fig)
     n = len(s.seeds)
     cols = ["V (m/s)"]
@@ -186,8 +191,9 @@ def fig19(ctx, spec=None):
     pp = ", ".join(f"{ctx.pinned_pinned(b)[1]:g} Hz band for bay {b} m" for b in BAYS)
     k0 = analysis.best_speed(ctx, BAYS[0], "contact_force")
     return Figure(f"Attenuation by the dampers in the band of the pinned–pinned resonance ({pp}) of the "
-                  f"rail displacement (a) and the contact force (b): mean over {n} roughness realisations, "
-                  "bars ± one standard deviation; stars: the best speed by the mean.", uri, [tab, tab2],
+                  f"rail displacement and the contact force, bay {BAYS[0]} m (a) and {BAYS[1]} m (b): mean "
+                  f"over {n} roughness realisations, bars ± one standard deviation; stars: the best speed "
+                  f"by the mean. {SERVICE_NOTE}", uri, [tab, tab2],
                   summary=f"Bay {BAYS[0]} m, contact force: best at {s.speeds[k0[0]]:g} m/s, "
                           f"{'distinguishable' if k0[4] else 'not distinguishable'} from "
                           f"{s.speeds[k0[1]]:g} m/s over {n} seeds")

@@ -47,7 +47,7 @@ def fig_history(ctx, spec):
         a.plot(xs, y[two] * sc, color=C_WITHOUT)
         mark_sleepers(a, bay, 2 * bay, label=(row == 0))
         a.set_ylabel(f"{label.split()[-1]} ({unit})")
-        panel_label(a, f"({'abc'[row]}) {label}")
+        panel_label(a, f"({'ace'[row]}) {label}")
         if row == 2:
             a.set_xlabel("wheel position from a sleeper (m)")
         f, amp = harmonics(ctx, pad, bay, False, attr)
@@ -57,7 +57,7 @@ def fig_history(ctx, spec):
         b.set_ylim(max(amp[1:].min() * tsc / 3, amp[1:].max() * tsc * 1e-6), amp[1:].max() * tsc * 3)
         b.set_xlim(0, f[-1] + f[1])
         b.set_ylabel(f"amplitude ({tunit})")
-        panel_label(b, f"({'def'[row]}) harmonics of V/l")
+        panel_label(b, f"({'bdf'[row]}) harmonics of V/l")
         if row == 2:
             b.set_xlabel("frequency (Hz)")
         seg = steady(ctx, r, attr)
@@ -107,7 +107,7 @@ def fig_dampers(ctx, spec):
                 a.bar(f[1:] + (k - 0.5) * width, amp[1:] * tsc, width=width, color=colour, label=name)
             a.set_yscale("log")
             a.set_ylabel(f"amplitude ({tunit})")
-            panel_label(a, f"({'abcdef'[row + 3 * col]}) {label}, {pad} pad")
+            panel_label(a, f"({'abcdef'[2 * row + col]}) {label}, {pad} pad")
             if row == 2:
                 a.set_xlabel("frequency (Hz)")
     fig.tight_layout(rect=(0, 0, 1, 0.965))
@@ -125,7 +125,7 @@ def fig_dampers(ctx, spec):
     q0, q1 = amps[("stiff", False, "contact_force")], amps[("stiff", True, "contact_force")]
     h = 1 + int(np.argmax(20 * np.log10(q0[1:] / q1[1:])))
     return Figure(f"Harmonic amplitudes (multiples of V/l = {fmt_hz(s.speed / bay)} Hz) of the rail "
-                  f"displacement, wheel displacement and contact force on a smooth rail, stiff (a–c) and "
-                  f"soft (d–f) pads.", uri, tables,
+                  f"displacement, wheel displacement and contact force on a smooth rail, stiff (a, c, e) and "
+                  f"soft (b, d, f) pads.", uri, tables,
                   summary=f"Stiff pads: the dampers reduce the contact-force harmonics most at "
                           f"{fmt_hz(f[h])} Hz, by {fmt_db(20 * np.log10(q0[h] / q1[h]))} dB")

@@ -86,7 +86,7 @@ def test_every_expected_figure_is_present_and_decodes_as_png(report, root):
     want = expected_figures(root)
     # 20: the fitted variant, 21: the alternative readings, 22-25: discrete defects,
     # 26-29: several wheels
-    assert set(want) == {str(n) for n in range(3, 30)} | {"D1", "D2"}
+    assert {str(n) for n in range(3, 30)} | {"D1", "D2"} <= set(want)
     missing = [n for n in want if n not in figs]
     assert not missing, f"figures missing from the report: {missing}"
     for n in want:
@@ -104,7 +104,7 @@ def test_every_expected_figure_is_present_and_decodes_as_png(report, root):
 
 def test_each_figure_has_a_table_of_its_numbers(report):
     text = report[0]
-    for sec in re.findall(r'<section class="figure" id="fig\w+">(.*?)</section>', text, re.S):
+    for sec in re.findall(r'<section class="figure" id="fig\w+"[^>]*>(.*?)</section>', text, re.S):
         assert "<table" in sec and re.search(r"<td[^>]*>[^<]+</td>", sec)
 
 
@@ -134,14 +134,17 @@ def test_key_numbers_match_the_publication_physics(report):
     assert 1100 < pp < 1180
 
 
-def rows_of(text, caption):
-    """The rows (lists of cell texts) of the table with this caption."""
+def rows_of(text, caption, ids=False):
+    """The rows (lists of cell texts) of the table with this caption (with
+    ids: (row id, cells))."""
     m = re.search(r"<caption>" + re.escape(str(markupsafe.escape(caption))) + r"</caption>(.*?)</table>", text,
                   re.S)
     assert m, caption
     body = m.group(1).split("<tbody>")[1]
-    return [[html.unescape(re.sub(r"<[^>]+>", "", c)) for c in re.findall(r"<t[hd][^>]*>(.*?)</t[hd]>", r)]
-            for r in re.findall(r"<tr>(.*?)</tr>", body, re.S)]
+    rows = [(rid, [html.unescape(re.sub(r"<[^>]+>", "", c)) for c in
+                   re.findall(r"<t[hd][^>]*>(.*?)</t[hd]>", r)])
+            for rid, r in re.findall(r'<tr(?: id="([^"]*)")?>(.*?)</tr>', body, re.S)]
+    return rows if ids else [r for _, r in rows]
 
 
 def published(root):
@@ -152,25 +155,96 @@ def published(root):
 
 def test_every_published_number_is_beside_ours_with_a_difference(report, root):
     data = published(root)
-    rows = rows_of(report[0], "Every number of the publication beside this report's")
-    assert len(rows) == len(data["result"])
-    for item, row in zip(data["result"], rows):
+    stated = [r for r in data["result"] if not r.get("identity")]
+    derived = [r for r in data["result"] if r.get("identity")]
+    rows = rows_of(report[0], "Every number of the publication beside this report's", ids=True)
+    # only the publication's own numbers are counted: no identity among them
+    assert [rid for rid, _ in rows] == ["row-" + r["id"].replace(".", "-") for r in stated]
+    for item, (_, row) in zip(stated, rows):
         assert row[0] == item["source"] and row[1].startswith(item["quantity"])
         v = item["value"]
         first = v[0] if isinstance(v, list) else v
-        assert f"{first:g}" in row[2], (item["id"], row)
-        assert row[5], row  # a verdict on every row
-        if row[4] not in ("–", "consistent") and row[5] == "agrees":
-            d = float(row[4].replace("−", "-").split()[0].split("/")[0].rstrip("%"))
-            assert abs(d) <= (0.5 if item["unit"] == "dB" else 5.0), row
+        assert item.get("kind") == "statement" or f"{first:g}" in row[2], (item["id"], row)
+        assert row[6] in ("agrees", "differs"), row  # a verdict on every row, the one rule's
+        assert (row[7] == "") == (row[6] == "agrees"), row  # a reason on every difference
+        if row[6] == "agrees" and "2 s.d." not in row[5] and "%" in row[4] and "/" not in row[4]:
+            d = float(row[4].replace("−", "-").split()[0].rstrip("%"))
+            assert abs(d) <= (10.0 if item.get("approx") else 5.0), row
+    checks = rows_of(report[0], "Consistency checks (identities, not counted as agreement)", ids=True)
+    assert [rid for rid, _ in checks] == ["row-" + r["id"].replace(".", "-") for r in derived]
+    assert all(r[6] in ("holds", "fails") for _, r in checks)
     inputs = rows_of(report[0], "Table 1 of the publication: the inputs, and the values libwr uses")
     assert len(inputs) == len(data["input"])
     bay = [r for r in inputs if r[0].startswith("sleeper bay")][0]
     assert "0.595" in bay[1] and "0.594" in bay[2] and "0.594" in bay[4]
-    conclusions = rows_of(report[0], "The publication's conclusions, checked one by one")
-    assert [r[0] for r in conclusions] == ["1", "2", "3", "4", "5", "6", "Figs. 18-19"]
-    assert all("reproduced" in r[4] for r in conclusions)
+    conclusions = rows_of(report[0], "The publication's conclusions and claims, checked one by one")
+    assert [r[0] for r in conclusions] == ["1", "2", "3", "4", "5", "6", "Figs. 18-19",
+                                           "Section 3.3", "Section 3.3"]
+    assert all(r[4] in ("reproduced", "partly reproduced", "not reproduced") for r in conclusions)
     assert "doi.org/10.3390/app151810027" in report[0]
+
+
+def test_summary_counts_and_links_every_item_to_its_evidence(report):
+    text = report[0]
+    m = re.search(r'<section class="summary" id="summary">(.*?)</section>', text, re.S)
+    assert m and text.index('id="summary"') < text.index('id="compare"')
+    summary = m.group(1)
+    for head in ("What reproduces", "What does not", "What we found"):
+        assert head in summary
+    links = re.findall(r'<a href="#([^"]+)">', summary)
+    assert len(links) > 20
+    for anchor in links:
+        assert f'id="{anchor}"' in text, anchor
+    # verdicts carry their words as well as their colour
+    assert re.search(r'<span class="v-ok">agrees</span>', summary)
+    assert re.search(r'<span class="v-bad">differs</span>', summary)
+    assert re.search(r'<td class="text v-(ok|bad)">(agrees|differs)</td>', text)
+
+
+def test_panels_follow_the_publication_layout(report, root):
+    """Letters, order and count of every reproduced figure's panels as the
+    report's own table of the publication's layout (reports/panels.toml)."""
+    import tomllib
+    with open(os.path.join(root, "reports", "panels.toml"), "rb") as fh:
+        layout = tomllib.load(fh)["fig"]
+    assert sorted(int(n) for n in layout) == list(range(3, 20))
+    found = dict(re.findall(r'<section class="figure" id="fig(\w+)" data-panels="([a-z ]*)">',
+                            report[0]))
+    for n, entry in layout.items():
+        want = " ".join("abcdefghij"[:len(entry["panels"])])
+        assert found.get(n) == want, (n, found.get(n), want)
+
+
+def test_csv_columns_and_series_have_meaningful_names(report, root):
+    import csv
+    import io
+    text = report[0]
+    for n in expected_figures(root):
+        rows = list(csv.reader(io.StringIO(csv_of(text, n))))[1:]
+        for r in rows:
+            for cell in r[:2]:
+                assert not re.search(r"child\d|nolegend|^axes \d", cell), (n, r)
+
+
+def test_page_size_is_bounded(report):
+    # the full page holds the same figures at longer runs; its CSVs are gzip-
+    # compressed above 20 kB, so the quick page's bound keeps the full under 5 MB
+    assert len(report[0].encode("utf-8")) < 4.0e6, len(report[0]) / 1e6
+
+
+def test_cli_help_and_docstring_state_the_registry_range(root, cli):
+    sys.path.insert(0, root)
+    try:
+        import reports
+        from reports import registry
+        rng = registry.paper_range()
+        assert set(registry.paper_figures()) == set(registry.panel_layout())
+    finally:
+        sys.path.remove(root)
+    assert rng == "3–19"
+    assert f"Figures {rng}" in reports.__doc__
+    r = cli("--help")
+    assert f"Figures {rng}" in " ".join(r.stdout.split()), r.stdout
 
 
 def test_differences_section_and_the_anchor_for_their_study(report):

@@ -55,25 +55,57 @@ def test_large_figure_data_is_offered_gzip_compressed(reports):
     assert big.csv_uri == common.Image(big.uri, big.csv).csv_uri  # reproducible bytes
 
 
-def test_differences_and_verdicts(reports):
-    from reports import comparison as c
+def test_one_yardstick_judges_rows_and_effects(reports):
+    from reports import comparison as c, yardstick as ys
     rel = {"id": "rand.stiff.q_rms", "value": 10.0, "unit": "kN"}
-    assert c._difference(rel, c.Value(10.4, "")) == ("+4.0 %", False)
-    text, exceeds = c._difference(rel, c.Value(9.0, ""))
-    assert text == "−10.0 %" and exceeds
-    # one realisation: within two standard deviations of our seed mean
-    assert c._verdict(rel, c.Value(9.0, "", sd=0.6), True).startswith("within the spread")
-    assert c._verdict(rel, c.Value(9.0, "", sd=0.4), True).startswith("outside the spread")
+    assert c._difference(rel, c.Value(10.4, "")) == ("+4.0 %", True)
+    assert c._difference(rel, c.Value(9.0, "")) == ("−10.0 %", False)
+    # one realisation: within two standard deviations of our seed mean agrees
+    assert c._difference(rel, c.Value(9.0, "", sd=0.6))[1]
+    assert not c._difference(rel, c.Value(9.0, "", sd=0.4))[1]
     db = {"id": "att.stiff.544.q", "value": 4.956, "unit": "dB"}
-    assert c._difference(db, c.Value(4.5, "")) == ("−0.46 dB", False)
-    assert c._difference(db, c.Value(2.5, ""))[1]
-    assert "unexplained" in c._verdict(db, c.Value(2.5, "", sd=0.2), True)
+    assert c._difference(db, c.Value(4.5, "")) == ("−0.46 dB", True)
+    assert not c._difference(db, c.Value(2.5, "", sd=0.2))[1]
+    assert "unexplained" in c._reason(db, False) and c._reason(db, True) == ""
     approx = {"id": "rec.anti", "value": 220.0, "unit": "Hz", "approx": True}
-    assert "reading of a plot" in c._verdict(approx, c.Value(233.0, ""), True)
-    assert c._verdict(approx, c.Value(None, "–"), False) == "not computed in this preset"
+    assert c._difference(approx, c.Value(233.0, ""))[1]  # a plot reading: 10 %
+    assert not c._difference(approx, c.Value(250.0, ""))[1]
     cross = {"id": "steady.stiff.cross", "value": 300.0, "unit": "Hz"}
-    assert c._difference(cross, c.Value((221.0, 331.0), "")) == ("consistent", False)
-    assert c._difference(cross, c.Value((331.0, 441.0), "")) == ("outside", True)
+    assert c._difference(cross, c.Value((221.0, 331.0), ""))[1]
+    assert not c._difference(cross, c.Value((331.0, 441.0), ""))[1]
+    close = {"id": "find.iso", "value": 0.0, "unit": "dB", "kind": "statement", "claim": "close"}
+    assert not c._difference(close, c.Value((2.2, 4.7), ""))[1]
+    assert c._difference(close, c.Value((-0.3, 0.4), ""))[1]
+    rng = {"id": "steady.red.stiff.544", "value": [700.0, 1300.0], "unit": "Hz", "approx": True}
+    ok = c.Value((720.0, 1250.0), "")
+    assert c._difference(rng, ok)[1]
+    amp = c.Value((720.0, 1250.0), "")
+    amp.amplified = [(1100.0, 3.0)]  # a harmonic amplified inside the range: it differs
+    assert not c._difference(rng, amp)[1]
+    # effects: twice the paired spread and 0.5 dB
+    assert ys.effect([1.0, 1.1, 0.9])[2] and not ys.effect([0.4, 0.45, 0.35])[2]
+    assert not ys.effect([1.0, -1.0, 2.0])[2]
+    assert ys.larger([3.0, 3.1, 2.9], [1.0, 1.2, 0.9]) == "a"
+    assert ys.larger([1.0, 1.1], [1.05, 1.0]) == "equal"
+    assert ys.css_class("agrees") == "v-ok" and ys.css_class("not reproduced") == "v-bad"
+    assert ys.css_class("partly reproduced") == "v-part" and ys.css_class("1.2") == ""
+
+
+def test_csv_names_never_use_matplotlib_placeholders(reports):
+    from reports.figures import common
+    fig, ax = common.new_figure(1, 2)
+    ax[0][0].plot([1, 2], [3, 4])                 # no label: matplotlib's _child0
+    ax[0][0].plot([1, 2], [5, 6], label="_nolegend_")
+    ax[0][0].set_ylabel("force (N)")
+    ax[0][1].plot([1, 2], [1, 1])                 # no title either
+    ax[0][1].set_xlabel("f (Hz)")
+    ax[0][1].set_ylabel("level (dB)")
+    common.panel_label(ax[0][0], "(a) forces")
+    img = common.png_uri(fig)
+    rows = list(csv.DictReader(io.StringIO(img.csv)))
+    assert {r["series"] for r in rows} == {"force (N)", "force (N) (2)", "level (dB)"}
+    assert {r["panel"] for r in rows} == {"(a) forces", "level (dB) against f (Hz)"}
+    assert img.panels == ("a",)
 
 
 def test_published_numbers_file_is_complete_and_quoted_as_numbers(root, reports):
@@ -82,13 +114,14 @@ def test_published_numbers_file_is_complete_and_quoted_as_numbers(root, reports)
         data = tomllib.load(fh)
     assert data["doi"] == "10.3390/app151810027"
     ids = [r["id"] for r in data["result"]]
-    assert len(ids) == len(set(ids)) == 58
+    assert len(ids) == len(set(ids)) == 61
+    assert sum(1 for r in data["result"] if r.get("identity")) == 10
     for r in data["result"]:
         v = r["value"]
         assert isinstance(v, (int, float)) or (isinstance(v, list) and len(v) == 2), r["id"]
         assert r["source"].startswith(("Fig", "Section")) and r["unit"] is not None
     assert [c["n"] for c in data["conclusion"]] == [1, 2, 3, 4, 5, 6]
-    assert [c["id"] for c in data["claim"]] == ["speed.q_above_w"]
+    assert [c["id"] for c in data["claim"]] == ["speed.q_above_w", "wheel.little", "bay.shorter"]
     assert len(data["input"]) == 26
 
 

@@ -1,5 +1,5 @@
-"""wheelrail report: the paper report (Figures 3-19 + decay rate) as one
-self-contained HTML file, OUT/index.html.
+"""wheelrail report: the paper report (the publication's Figures 3–19 and
+the report's own figures) as one self-contained HTML file, OUT/index.html.
 
 The report is the installed subpackage wheelrail.report (the source tree's
 top-level reports/ directory, packaged with its templates), so this works
@@ -10,8 +10,24 @@ import time
 from ..atomicfile import check_directory
 
 
+def paper_range() -> str:
+    """The publication's figures the report reproduces, from the report's
+    panel table (light: no figure module imported; the report's tests check
+    that the registry holds every figure of the table)."""
+    import tomllib
+    from pathlib import Path
+    table = Path(__file__).resolve().parents[1] / "report" / "panels.toml"
+    try:
+        with open(table, "rb") as fh:
+            nums = sorted(int(n) for n in tomllib.load(fh)["fig"])
+    except OSError:  # an install without the report
+        return "3–19"
+    return f"{nums[0]}–{nums[-1]}"
+
+
 def register(sub):
-    p = sub.add_parser("report", help="the paper report (Figures 3-19) as one HTML file")
+    p = sub.add_parser("report", help=f"the paper report (the publication's Figures {paper_range()} "
+                                      "and the report's own) as one HTML file")
     p.add_argument("--out", default=os.path.join("build", "report"), metavar="DIR",
                    help="output directory (default build/report); writes DIR/index.html")
     p.add_argument("--quick", action="store_true",
