@@ -41,8 +41,8 @@ def fig_validation(ctx, spec):
     a.set_xlabel("time (ms)")
     a.set_ylabel("contact force fluctuation (N)")
     lo, hi = a.get_ylim()
-    a.set_ylim(lo, hi + 0.6 * (hi - lo))  # room for the legend above the curves
-    a.legend(loc="upper right", fontsize=7, ncol=2)
+    a.set_ylim(lo, hi + 0.9 * (hi - lo))  # room for the legend above the curves
+    a.legend(loc="upper right", fontsize=6.5, ncol=1)
     panel_label(a, f"(a) 1 μm cosine dip, 0.5 m, {s.dip_speed:g} m/s")
 
     b = ax[0][1]

@@ -47,9 +47,13 @@ def _band_panel(a, c, ylabel, title, bottom, zero=False):
 
 
 def _finish(fig, ax, top, ncol, fontsize):
-    """Lay out, put the first panel's legend on top, render."""
+    """Lay out, put every panel's legend entries (each once) on top, render."""
     fig.tight_layout(rect=(0, 0, 1, top))
-    fig.legend(*ax[0][0].get_legend_handles_labels(), loc="upper center", ncol=ncol,
+    seen = {}
+    for a in fig.axes:
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    fig.legend(list(seen.values()), list(seen), loc="upper center", ncol=ncol,
                frameon=False, fontsize=fontsize)
     return png_uri(fig)
 
@@ -64,16 +68,20 @@ def _causal_note(ctx, data, table):
     ref = {pad: data[(pad, False)]["runs"]["one wheel"] for pad in pads}
     dq = max(abs(20 * np.log10(one[p].contact_force[:, 0].std()
                                / ref[p].contact_force[:, 0].std())) for p in pads)
-    return (f" Black (triangles), the {' and '.join(pads)} pad: the bogie on causal tables "
+    return (f" Purple (triangles), the {' and '.join(pads)} pad: the bogie on causal tables "
             "(wr.KernelSet(causal=True), every table from g_c(t) = H(t)(g(t) − g(−t)), passive) "
             f"is stable, with an interaction effect of at most {fmt_fixed(big, 1)} dB; against "
             "the single wheel on causal tables too, whose RMS contact force differs from the "
             f"truncated model's by {fmt_fixed(dq, 1)} dB (the damping law's share).")
 
 
+#: the bogie on causal tables, where the truncated tables' runs are unstable
+C_CAUSAL = "#8e44ad"
+
+
 def _mark_omitted(ax, causal):
-    ax.text(0.02, 0.97, "unstable runs omitted (tables)" + ("; black: causal tables" if causal else ""),
-            transform=ax.transAxes, fontsize=7, va="top")
+    ax.set_title("unstable runs omitted" + (", purple: causal tables" if causal else ""),
+                 loc="right", fontsize=7)
 
 
 def _instability_note(ctx, data):
@@ -127,7 +135,7 @@ def fig_spectra(ctx, spec):
                         cres = d["causal"]["runs"]["bogie"]
                         for i in mw.shown_wheels(cres.vehicle):
                             c, ms = mw.bands(ctx, cres, i, attr)
-                            a.plot(c, 10 * np.log10(ms / ref ** 2), color="0.1", marker="^", ms=3,
+                            a.plot(c, 10 * np.log10(ms / ref ** 2), color=C_CAUSAL, marker="^", ms=3,
                                    lw=1.2, ls="-" if i == cres.vehicle.leading else "--",
                                    label=mw.wheel_label("bogie", cres.vehicle, i) + ", causal tables")
                     continue
@@ -212,12 +220,10 @@ def fig_effect(ctx, spec):
                 for i in mw.shown_wheels(cd["runs"]["bogie"].vehicle):
                     _, e = mw.effect(ctx, cd, "bogie", i, attr)
                     table[(pad, attr, "causal", i)] = e
-                    a.plot(c, e, color="0.1", lw=1.3, marker="^", ms=3,
+                    a.plot(c, e, color=C_CAUSAL, lw=1.3, marker="^", ms=3,
                            ls="-" if i == cd["runs"]["bogie"].vehicle.leading else "--",
                            label=mw.wheel_label("bogie", cd["runs"]["bogie"].vehicle, i)
                            + ", causal tables (run)")
-                a.legend(*[x[-2:] for x in a.get_legend_handles_labels()], fontsize=7,
-                         loc="center left")
             _band_panel(a, c, "interaction effect (dB)",
                         f"({'abcd'[row + 2 * col]}) {label}, {pad} pad", row == 1, zero=True)
     uri = _finish(fig, ax, 0.9, 4, 7)

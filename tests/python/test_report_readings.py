@@ -115,3 +115,48 @@ def test_damped_readings_keep_the_dampers_and_change_the_sleepers_alike(rd):
         assert [a for a in with_d[k][1].attachments if a.kind == "damper"] == dampers, k
         assert [a for a in with_d[k][1].attachments if a.kind != "damper"] == \
             list(plain[k][1].attachments), k
+
+
+def test_fixed_point_kernel_of_eq16_is_checked_against_the_moving_table(root):
+    """Eq. 16 as printed: lag 0 is the moving table's (source and receiver
+    coincide), the hat quadrature gives libwr's own moving table at the first
+    lags within 1 % (its frequency sum stops at 1/dt: the neglected sinc^2
+    lobes), and the phase spline is within 1e-2 of an exact row."""
+    sys.path.insert(0, root)
+    try:
+        from reports import context, untried
+        from reports.figures.explain import _case
+        from reports.settings import QUICK
+        ctx = context.Context(QUICK)
+        t = ctx.track("stiff", 0.544, False)
+        moving, fixed, (interp_err, quad_err) = untried.fixed_point_kernel(_case(ctx, t), t)
+    finally:
+        sys.path.remove(root)
+    assert fixed.table.shape == moving.table.shape
+    assert np.array_equal(fixed.table[:, 0], moving.table[:, 0])
+    assert quad_err < 0.01 and interp_err < 0.01
+    # the fixed point forgets that the source moves: at lag 1 (one step apart) nearly the
+    # same, further back the receiver's own response, not the one at the earlier source
+    assert fixed.table[0, 1] == pytest.approx(moving.table[0, 1], rel=0.05)
+    assert not np.allclose(fixed.table[:, 200:], moving.table[:, 200:], rtol=0.05, atol=0.0)
+
+
+def test_damper_readings_scale_or_move_the_damper_only(root):
+    sys.path.insert(0, root)
+    try:
+        from reports import context, untried
+        from reports.settings import QUICK
+        base = context.Context(QUICK).track("stiff", 0.544, True)
+        readings = untried.damper_readings(base)
+    finally:
+        sys.path.remove(root)
+    d0 = [dict(a.params) for a in base.attachments if a.kind == "damper"][0]
+    x0 = [a.x for a in base.attachments if a.kind == "damper"][0]
+    for key, scale in (("per_damper", 2.0), ("per_track", 0.5)):
+        d = [dict(a.params) for a in readings[key][1].attachments if a.kind == "damper"][0]
+        for n in ("m1", "m2", "k1", "k2"):
+            assert d[n] == pytest.approx(scale * d0[n], rel=1e-15)
+        assert (d["eta1"], d["eta2"]) == (d0["eta1"], d0["eta2"])  # frequencies and losses kept
+    q = [a for a in readings["quarter"][1].attachments if a.kind == "damper"][0]
+    assert q.x == pytest.approx(base.bay / 4) and x0 == pytest.approx(base.bay / 2)
+    assert [a.kind for a in readings["quarter"][1].attachments] == [a.kind for a in base.attachments]
