@@ -47,9 +47,13 @@ def _band_panel(a, c, ylabel, title, bottom, zero=False):
 
 
 def _finish(fig, ax, top, ncol, fontsize):
-    """Lay out, put the first panel's legend on top, render."""
+    """Lay out, put every panel's legend entries (each once) on top, render."""
     fig.tight_layout(rect=(0, 0, 1, top))
-    fig.legend(*ax[0][0].get_legend_handles_labels(), loc="upper center", ncol=ncol,
+    seen = {}
+    for a in fig.axes:
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    fig.legend(list(seen.values()), list(seen), loc="upper center", ncol=ncol,
                frameon=False, fontsize=fontsize)
     return png_uri(fig)
 
@@ -64,16 +68,20 @@ def _causal_note(ctx, data, table):
     ref = {pad: data[(pad, False)]["runs"]["one wheel"] for pad in pads}
     dq = max(abs(20 * np.log10(one[p].contact_force[:, 0].std()
                                / ref[p].contact_force[:, 0].std())) for p in pads)
-    return (f" Black (triangles), the {' and '.join(pads)} pad: the bogie on causal tables "
+    return (f" Purple (triangles), the {' and '.join(pads)} pad: the bogie on causal tables "
             "(wr.KernelSet(causal=True), every table from g_c(t) = H(t)(g(t) − g(−t)), passive) "
             f"is stable, with an interaction effect of at most {fmt_fixed(big, 1)} dB; against "
             "the single wheel on causal tables too, whose RMS contact force differs from the "
             f"truncated model's by {fmt_fixed(dq, 1)} dB (the damping law's share).")
 
 
-def _mark_unstable(ax):
-    ax.text(0.02, 0.97, "×: unstable (see the caption)", transform=ax.transAxes, fontsize=7,
-            va="top")
+#: the bogie on causal tables, where the truncated tables' runs are unstable
+C_CAUSAL = "#8e44ad"
+
+
+def _mark_omitted(ax, causal):
+    ax.set_title("unstable runs omitted" + (", purple: causal tables" if causal else ""),
+                 loc="right", fontsize=7)
 
 
 def _instability_note(ctx, data):
@@ -91,7 +99,8 @@ def _instability_note(ctx, data):
             "(Figure 29c): the time-domain model truncates the hysteretic damping's Green's "
             "function to t ≥ 0 (Figure 7), which between wheels a few metres apart, where only "
             "the rail's loss factor damps the waves, feeds energy into the wheels' loop; this is "
-            "an artefact of the damping law, not a prediction, and those curves are not results.")
+            "an artefact of the damping law, not a prediction: those runs are not plotted (their "
+            "numbers stay in the tables, marked unstable).")
 
 
 def _resolution_note(s):
@@ -119,8 +128,17 @@ def fig_spectra(ctx, spec):
             for config in mw.CONFIGS:
                 res = d["runs"][config]
                 bad = mw.unstable(ctx, d, config)
-                if bad and config == "bogie":
-                    _mark_unstable(a)
+                if bad:  # an artefact, not a result: its numbers stay in the table
+                    if config == "bogie":
+                        _mark_omitted(a, "causal" in d)
+                    if config == "bogie" and "causal" in d:
+                        cres = d["causal"]["runs"]["bogie"]
+                        for i in mw.shown_wheels(cres.vehicle):
+                            c, ms = mw.bands(ctx, cres, i, attr)
+                            a.plot(c, 10 * np.log10(ms / ref ** 2), color=C_CAUSAL, marker="^", ms=3,
+                                   lw=1.2, ls="-" if i == cres.vehicle.leading else "--",
+                                   label=mw.wheel_label("bogie", cres.vehicle, i) + ", causal tables")
+                    continue
                 for i in mw.shown_wheels(res.vehicle):
                     c, ms = mw.bands(ctx, res, i, attr)
                     a.plot(c, 10 * np.log10(ms / ref ** 2),
@@ -184,29 +202,28 @@ def fig_effect(ctx, spec):
                 res = d["runs"][config]
                 bad = mw.unstable(ctx, d, config)
                 if bad and config == "bogie":
-                    _mark_unstable(a)
+                    _mark_omitted(a, "causal" in d)
                 for i in mw.shown_wheels(res.vehicle):
                     c, e = mw.effect(ctx, d, config, i, attr)
                     lin = mw.linear_effect(ctx, d, config, i, attr, c)
+                    table[(pad, attr, config, i)] = (e, lin, bad)
+                    if bad:  # an artefact, not a result: in the table only
+                        continue
                     st = _style(config, res.vehicle, i, bad)
                     name = mw.wheel_label(config, res.vehicle, i)
                     a.plot(c, e, label=name + " (run)", **st)
                     a.plot(c, lin, color=st["color"], ls=":" if st["ls"] == "-" else "-.", lw=0.9,
                            label=name + " (linear)")
-                    if not bad:
-                        diffs.append(e - lin)
-                    table[(pad, attr, config, i)] = (e, lin, bad)
+                    diffs.append(e - lin)
             if "causal" in d:
                 cd = d["causal"]
                 for i in mw.shown_wheels(cd["runs"]["bogie"].vehicle):
                     _, e = mw.effect(ctx, cd, "bogie", i, attr)
                     table[(pad, attr, "causal", i)] = e
-                    a.plot(c, e, color="0.1", lw=1.3, marker="^", ms=3,
+                    a.plot(c, e, color=C_CAUSAL, lw=1.3, marker="^", ms=3,
                            ls="-" if i == cd["runs"]["bogie"].vehicle.leading else "--",
                            label=mw.wheel_label("bogie", cd["runs"]["bogie"].vehicle, i)
                            + ", causal tables (run)")
-                a.legend(*[x[-2:] for x in a.get_legend_handles_labels()], fontsize=7,
-                         loc="center left")
             _band_panel(a, c, "interaction effect (dB)",
                         f"({'abcd'[row + 2 * col]}) {label}, {pad} pad", row == 1, zero=True)
     uri = _finish(fig, ax, 0.9, 4, 7)
@@ -362,10 +379,16 @@ def fig_where(ctx, spec):
     b.set_xlabel(f"decay over {spacing:g} m (dB)")
     b.set_ylabel("|interaction effect| on Q (dB)")
     panel_label(b, "(b) bogie, leading wheel")
+    lo, hi = b.get_ylim()
+    b.set_ylim(lo / 8, hi)  # room for the legend below the points
+    b.legend(fontsize=6, loc="lower left")
     m.axhline(0, color="0.3", lw=0.7)
     m.set_xlabel("frequency (Hz)")
     m.set_ylabel("passivity margin / |A₀₀|")
     panel_label(m, f"(c) passivity, {spacing:g} m")
+    lo, hi = m.get_ylim()
+    m.set_ylim(lo - 0.9 * (hi - lo), hi)  # room for the legend below the curves
+    m.legend(fontsize=6, loc="lower left")
     fig.tight_layout()
     uri = png_uri(fig)
     allx = np.concatenate([p[0] for p in points])
