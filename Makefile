@@ -340,6 +340,12 @@ $(BUILD)/bench/%: bench/%.c $(STATIC)
 	$(Q)$(CC) -std=c99 -O2 -g $(WARN) -Wno-missing-prototypes -Ilibwr/include $(BLAS_DEF) -o $@ $< $(STATIC) \
 	    $(LIBS_PRIVATE)
 
+# bit-for-bit checksums of kernel tables and contact runs (tools/train_checksums.c)
+$(BUILD)/tools/%: tools/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) -std=c99 -O2 -g $(WARN) -Wno-missing-prototypes -Ilibwr/include $(BLAS_DEF) -o $@ $< $(STATIC) \
+	    $(LIBS_PRIVATE)
+
 bench: all $(BENCH_BIN)
 	$(Q)for b in $(BENCH_BIN); do echo "== $$b"; $$b || exit 1; done
 
