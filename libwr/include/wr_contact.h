@@ -112,7 +112,8 @@ WR_API const char *wr_contact_errmsg(const wr_contact *c);
  *  WR_INFO_CONTACT_LOST (Q = 0 this step) and WR_INFO_NEAR_CRITICAL (the
  *  speed is >= WR_CRITICAL_RATIO of the kernel's track critical speed,
  *  wr_critical.h: results there are not predictions) OR-ed, or WR_EINVAL
- *  (r not finite) or WR_EINTERNAL. */
+ *  (r not finite or |r| above 1 m, or a step that would overflow; the
+ *  stepper is left unchanged and usable) or WR_EINTERNAL. */
 WR_API int wr_contact_step(wr_contact *c, double r, double out[3]);
 
 /** Run n steps ("run until" n more steps are done) with roughness r[i]

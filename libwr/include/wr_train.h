@@ -105,7 +105,8 @@
  * soft pads; single-wheel runs stay on the truncated model.
  *
  * Vehicle.  n degrees of freedom x (m or rad), symmetric mass M (positive
- * definite), damping C and stiffness K (symmetric, NULL for zero), constant
+ * definite), damping C and stiffness K (symmetric positive semi-definite:
+ * no negative spring or dashpot; NULL for zero), constant
  * forces f (gravity and preloads, N, downward positive) and wheel_dof[i],
  * the dof that is wheel i's vertical displacement:
  *     M x'' + C x' + K x = f - sum_i e_{wheel_dof(i)} Q_i.
@@ -275,7 +276,9 @@ WR_API int wr_train_dt_limit(const wr_kernel_set *set, const wr_vehicle_config *
 
 /** Create a stepper (copies the tables it uses and the vehicle's
  *  discretisation).  Refuses bad matrices (non-symmetric beyond 1e-12
- *  relative, mass not positive definite, NaN), wheel dofs out of range or
+ *  relative, mass not positive definite, damping or stiffness with a
+ *  negative eigenvalue below -1e-10 of the largest |eigenvalue|: the
+ *  message names the matrix and the eigenvalue, NaN), wheel dofs out of range or
  *  repeated, a dt above wr_train_dt_limit, and a static start whose
  *  non-wheel dofs are not held by springs.
  *  @return the stepper or NULL with *err filled. */
@@ -293,8 +296,9 @@ WR_API int wr_train_static_loads(const wr_train *t, double *loads);
  *  smooth).  out (may be NULL) receives out[3 i + 0..2] = Q_i (N), w_i (m,
  *  rail under wheel i), z_i (m, wheel i).  @return WR_OK or the flags
  *  WR_INFO_CONTACT_LOST (some wheel has Q = 0 this step) and
- *  WR_INFO_NEAR_CRITICAL, or WR_EINVAL (r not finite, overflow; the stepper
- *  is left unchanged) or WR_EINTERNAL. */
+ *  WR_INFO_NEAR_CRITICAL, or WR_EINVAL (r not finite or |r| above 1 m,
+ *  overflow; the stepper is left unchanged and usable: the next step is
+ *  the one the refused step would have been) or WR_EINTERNAL. */
 WR_API int wr_train_step(wr_train *t, const double *r, double *out);
 
 /** n steps: r [n][N] (NULL: smooth), outputs [n][N] row-major (step x

@@ -8,6 +8,7 @@
 #include "vehicle.h"
 
 #define DT_MARGIN 0.8 /* wr_contact.h's margin on dt */
+#define ROUGHNESS_MAX 1.0 /* m: the largest roughness or defect depth a step accepts */
 
 struct wr_train {
     char errmsg[WR_ERRMSG_SIZE];
@@ -870,10 +871,17 @@ int wr_train_step(wr_train *t, const double *r, double *out)
         return WR_EINVAL;
     N = t->N;
     n = t->n;
-    for (i = 0; r && i < N; i++)
+    for (i = 0; r && i < N; i++) {
         if (!wr__finite(r[i]))
             return wr__msg(t->errmsg, WR_EINVAL, "roughness r[%d] = %g m at step %zu: must be finite",
                            i, r[i], t->steps);
+        /* a larger input is no roughness; at step 0 it would be built into
+         * the wheel's start position and overflow every later step */
+        if (fabs(r[i]) > ROUGHNESS_MAX)
+            return wr__msg(t->errmsg, WR_EINVAL, "roughness r[%d] = %g m at step %zu overflows the "
+                           "contact model: |r| must be at most %g m", i, r[i], t->steps,
+                           ROUGHNESS_MAX);
+    }
     p = (int)(((size_t)t->phase0 + t->steps) % (size_t)t->P);
     ir = t->steps % t->Lr;
     k0 = t->k0 + (size_t)p * N * N;

@@ -493,6 +493,25 @@ static void errors(void)
     wrt_check(!wr_train_create(s, &v, &tc, &e) && wrt_has(&e, "stiffness"), "NaN stiffness: \"%s\"",
               e.message);
     K[1] = -1e6;
+    {
+        /* a negative-definite stiffness and a spring of negative stiffness
+         * between the wheels (symmetric, eigenvalues -2e6 and 0) */
+        double Kn[4] = {-1e6, 0, 0, -1e6}, Km[4] = {-1e6, 1e6, 1e6, -1e6};
+        v.stiffness = Kn;
+        wrt_check(!wr_train_create(s, &v, &tc, &e) && wrt_has(&e, "stiffness") &&
+                      wrt_has(&e, "eigenvalue -1e+06"),
+                  "negative-definite stiffness refused, naming the eigenvalue: \"%s\"", e.message);
+        v.stiffness = Km;
+        wrt_check(!wr_train_create(s, &v, &tc, &e) && wrt_has(&e, "eigenvalue -2e+06"),
+                  "negative spring between the wheels refused: \"%s\"", e.message);
+        v.stiffness = NULL;
+        v.damping = Km;
+        wrt_check(!wr_train_create(s, &v, &tc, &e) && wrt_has(&e, "damping") &&
+                      wrt_has(&e, "eigenvalue -2e+06"),
+                  "negative dashpot refused: \"%s\"", e.message);
+        v.damping = NULL;
+        v.stiffness = K;
+    }
     v.wheels = 1;
     wrt_check(!wr_train_create(s, &v, &tc, &e) && wrt_has(&e, "wheels"), "vehicle for another "
               "number of wheels: \"%s\"", e.message);
@@ -527,6 +546,54 @@ static void errors(void)
                   "static loads %.3f + %.3f N = the vehicle's weight", q[0], q[1]);
     }
     wr_train_destroy(tr);
+    wr_kernel_set_destroy(s);
+    wr_track_destroy(t);
+}
+
+/* A refused step leaves the stepper as it was: an absurd roughness at the
+ * first step (which would become the wheel's start position) and a force
+ * overflow later are refused, and the run that follows is bit for bit the
+ * run without the refused step, for two coupled wheels and for one. */
+static void refused_steps(void)
+{
+    wr_track *t = wrt_paper_track(WR_PAD_STIFF, 0.6, 0);
+    wr_kernel_config kc;
+    wr_kernel_set *s;
+    rigid a, b;
+    double off[2] = {0.0, -2.5}, m[2] = {800, 800}, q[2] = {7e4, 7e4}, r[2], bad[2] = {0, 1e300};
+    double oa[6], ob[6], huge_up[2] = {-1e300, 0};
+    int N, n, same = 1, ok = 1;
+    kcfg(&kc, 60, 0.004);
+    s = wr_kernel_set_create(t, &kc, 2, off, NULL, NULL);
+    for (N = 1; N <= 2; N++) {
+        wr_train *ta, *tb;
+        rigid_init(&a, N, m, q);
+        rigid_init(&b, N, m, q);
+        {
+            wr_kernel_set *sN = N == 1 ? wr_kernel_set_create(t, &kc, 1, off, NULL, NULL) : s;
+            ta = wr_train_create(sN, &a.v, &a.tc, NULL);
+            tb = wr_train_create(sN, &b.v, &b.tc, NULL);
+            if (N == 1)
+                wr_kernel_set_destroy(sN); /* the steppers keep copies */
+        }
+        ok = ta && tb;
+        /* r = 1e300 at step 0: refused, nothing taken */
+        ok = ok && wr_train_step(ta, bad + 2 - N, oa) == WR_EINVAL && wr_train_steps(ta) == 0 &&
+             strstr(wr_train_errmsg(ta), "roughness");
+        for (n = 0; ok && n < 200; n++) {
+            r[0] = rough(n, 0);
+            r[1] = rough(n, -2.5);
+            if (n == 100) /* an overflow in the middle: refused, state kept */
+                ok = wr_train_step(ta, huge_up, oa) == WR_EINVAL && wr_train_steps(ta) == 100;
+            ok = ok && wr_train_step(ta, r, oa) >= 0 && wr_train_step(tb, r, ob) >= 0;
+            same = same && !memcmp(oa, ob, sizeof(double) * 3 * N);
+        }
+        wrt_check(ok && same, "%d wheel(s): refused steps (r = 1e300 at step 0, -1e300 at step 100) "
+                  "leave the stepper usable, the run bit for bit the run without them (%s)", N,
+                  ta ? wr_train_errmsg(ta) : "");
+        wr_train_destroy(ta);
+        wr_train_destroy(tb);
+    }
     wr_kernel_set_destroy(s);
     wr_track_destroy(t);
 }
@@ -673,4 +740,5 @@ void wrt_suite_train(void)
     step_limit();
     bogie_vehicle();
     errors();
+    refused_steps();
 }
