@@ -4,285 +4,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "train.h"
+#include "train_internal.h"
 #include "vehicle.h"
 
-#define DT_MARGIN 0.8 /* wr_contact.h's margin on dt */
 #define ROUGHNESS_MAX 1.0 /* m: the largest roughness or defect depth a step accepts */
-
-struct wr_train {
-    char errmsg[WR_ERRMSG_SIZE];
-    int N, n, P, start, phase0, rigid;
-    size_t Lr;          /* ring length: the longest lag + 1 */
-    double dt;
-    int *wd;            /* [N] wheel dofs */
-    int *wheel_of;      /* [n] wheel at a dof, -1 */
-    double *hertz;      /* [N] */
-    double *f;          /* [n] constant forces */
-    double *h6, *hv;    /* [n] rigid: dt^2/(6 M), dt/(2 M) */
-    double *Phi, *Gd, *G1; /* general: [2n][2n], G0 - G1 and G1 [2n][n] */
-    double *H;          /* [N][N] instantaneous vehicle compliance */
-    int *k2, *cnt;      /* [N*N] history lags k2 - cnt + 1 .. k2 */
-    double **krev;      /* [N*N] [P][cnt] K_ij[p - shift][k2 - t], shared by the pairs
-                           whose tables are row shifts of one another */
-    float **krevf;      /* [N*N] the same for the cross pairs (i != j), in single
-                           precision: half the bytes streamed per step, and
-                           6e-8 relative per entry, far below the lag cut */
-    int *shift, *owner; /* [N*N] row shift, 1 if the pair owns its krev */
-    double *k0;         /* [P][N][N] lag-0 coefficients */
-    double *ring;       /* [N][2 Lr] past forces, each stored twice */
-    int blk;            /* visits of a phase per history cycle (1: the plain sum, N = 1) */
-    double *pend;       /* [N][blk P] the cycle's later visits: their sums over older forces */
-    double *Q0;         /* [N] static loads */
-    double *To, *to;    /* statics of the other dofs: x_o = to - To z ([n-N][N], [n-N]) */
-    int *odof;          /* [n - N] the other dofs */
-    size_t steps, *lost;
-    int info;
-    double *y;          /* [2n] x then v */
-    double *F;          /* [n] last force u = f - E Q */
-    double *delta;      /* [N] last compressions */
-    /* scratch (no allocation in the step) */
-    double *yh, *h, *A, *B, *J, *dl, *dn, *q, *s, *Qn, *wn, *o, *tr;
-    int *piv;
-};
-
-/* ------------------------------------------------------------ helpers */
-
-/* sum_{s<m} a[s] b[s] with eight partial sums in a fixed order (as
- * contact.c always did: vectorises without reassociation); `af` instead of
- * `a`: single-precision coefficients, products in double. */
-static inline double dot_body(const double *a, const float *af, const double *b, int m)
-{
-    double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    int i = 0, l;
-    if (af) {
-        for (; i + 8 <= m; i += 8)
-            for (l = 0; l < 8; l++)
-                acc[l] += (double)af[i + l] * b[i + l];
-        for (; i < m; i++)
-            acc[0] += (double)af[i] * b[i];
-    } else {
-        for (; i + 8 <= m; i += 8)
-            for (l = 0; l < 8; l++)
-                acc[l] += a[i + l] * b[i + l];
-        for (; i < m; i++)
-            acc[0] += a[i] * b[i];
-    }
-    return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
-}
-
-/* The single-wheel stepper's sums (bit-identical to its past outputs on
- * every machine: built for the baseline ISA only). */
-static double dot1(const double *a, const float *af, const double *b, int m)
-{
-    return dot_body(a, af, b, m);
-}
-
-/* Several wheels: also an AVX2/FMA clone chosen at load time (the last bits
- * may then differ between machines, never between runs on one). */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-#endif
-static double dotn(const double *a, const float *af, const double *b, int m)
-{
-    return dot_body(a, af, b, m);
-}
-
-/* Root of delta + BC delta^{3/2} = A in (0, A], A > 0: Newton from `guess`,
- * kept in the bracket by bisection (the single-wheel equation). */
-static int hertz_root(double A, double BC, double guess, double *delta)
-{
-    double lo = 0, hi = A, d = (guess > 0 && guess < A) ? guess : A;
-    int it;
-    for (it = 0; it < 100; it++) {
-        double sq = sqrt(d), g = d + BC * d * sq - A, dg = 1.0 + 1.5 * BC * sq, dn;
-        if (g > 0)
-            hi = d;
-        else
-            lo = d;
-        dn = d - g / dg;
-        if (!(dn > lo && dn < hi))
-            dn = 0.5 * (lo + hi);
-        if (fabs(dn - d) <= 1e-14 * A) {
-            *delta = dn;
-            return 0;
-        }
-        d = dn;
-    }
-    *delta = d;
-    return -1;
-}
-
-static double hertz_q(double C, double d) { return d > 0 ? C * d * sqrt(d) : 0.0; }
-
-/* F(delta) = delta + B Q(delta) - A into res; returns sum res^2. */
-static double residual(const wr_train *t, const double *d, double *q, double *res)
-{
-    int N = t->N, i, j;
-    double s2 = 0;
-    for (j = 0; j < N; j++)
-        q[j] = hertz_q(t->hertz[j], d[j]);
-    for (i = 0; i < N; i++) {
-        double r = d[i] - t->A[i];
-        for (j = 0; j < N; j++)
-            r += t->B[i * N + j] * q[j];
-        res[i] = r;
-        s2 += r * r;
-    }
-    return s2;
-}
-
-/* The coupled Hertz equations delta = A - B Q(delta) (wr_train.h):
- * Newton with step halving, then nonlinear Gauss-Seidel.  t->dl holds the
- * guess and receives the root. */
-static int coupled_root(wr_train *t)
-{
-    int N = t->N, i, j, it, h;
-    double scale = 0, f2;
-    double *d = t->dl, *res = t->dn, *q = t->q, *s = t->s;
-    for (i = 0; i < N; i++) {
-        scale = fmax(scale, fabs(t->A[i]));
-        if (!isfinite(d[i]))
-            d[i] = t->A[i];
-    }
-    if (!(scale > 0))
-        scale = 1e-300;
-    f2 = residual(t, d, q, res);
-    for (it = 0; it < 100; it++) {
-        double lam = 1, fn = 0, upd = 0;
-        for (i = 0; i < N; i++) {
-            for (j = 0; j < N; j++) {
-                double dq = d[j] > 0 ? 1.5 * t->hertz[j] * sqrt(d[j]) : 0.0;
-                t->J[i * N + j] = (i == j) + t->B[i * N + j] * dq;
-            }
-            s[i] = -res[i];
-        }
-        if (wr__lu_solve(N, t->J, 1, s, t->piv))
-            break;
-        for (h = 0; h < 40; h++) {
-            for (i = 0; i < N; i++)
-                t->tr[i] = d[i] + lam * s[i];
-            fn = residual(t, t->tr, q, t->wn);
-            if (fn < f2 || fn == 0)
-                break;
-            lam *= 0.5;
-        }
-        for (i = 0; i < N; i++) {
-            upd = fmax(upd, fabs(t->tr[i] - d[i]));
-            d[i] = t->tr[i];
-            res[i] = t->wn[i];
-        }
-        f2 = fn;
-        if (upd <= 1e-14 * scale || f2 == 0)
-            return 0;
-        if (h == 40)
-            break; /* no descent: try Gauss-Seidel */
-    }
-    /* Gauss-Seidel: each wheel's scalar equation with the others fixed */
-    for (it = 0; it < 1000; it++) {
-        double upd = 0;
-        for (i = 0; i < N; i++) {
-            double a = t->A[i], di;
-            for (j = 0; j < N; j++)
-                if (j != i)
-                    a -= t->B[i * N + j] * hertz_q(t->hertz[j], d[j]);
-            if (a > 0) {
-                if (hertz_root(a, t->B[i * N + i] * t->hertz[i], d[i], &di))
-                    return -1;
-            } else
-                di = a;
-            upd = fmax(upd, fabs(di - d[i]));
-            d[i] = di;
-        }
-        if (upd <= 1e-14 * scale)
-            return 0;
-    }
-    return -1;
-}
-
-/* ------------------------------------------------------------ history sums */
-
-/* Each step reads one row of every pair's table, and a row comes back only
- * P steps later: for several wheels the tables (tens of MB) stream from
- * memory at every step.  So the steps are taken in cycles of blk P: at a
- * phase's first visit of the cycle, step s, its row is read whole and
- * serves, besides h(s), the later visits s + j P (j < blk) with the part of
- * their sums over forces already known at s (lags k > j P, times < s);
- * a later visit reads only its row's lags k <= j P.  The same products,
- * summed in another order: equal to the plain sum to rounding
- * (tests/c/test_train.c).  Rows read per blk visits: cnt + sum_j min(j P,
- * cnt) instead of blk cnt. */
-
-/* blk minimising the entries read per visit for rows of cnt lags
- * (N = 1: 1, the single-wheel stepper's sums unchanged). */
-static int history_blocks(int N, int P, int cnt)
-{
-    int best = 1, m, j;
-    double best_cost = cnt;
-    if (N == 1)
-        return 1;
-    for (m = 2; m <= 16; m++) {
-        double read = cnt;
-        for (j = 1; j < m; j++)
-            read += (double)P * j < cnt ? (double)P * j : cnt;
-        if (read / m < best_cost) {
-            best_cost = read / m;
-            best = m;
-        }
-    }
-    return best;
-}
-
-/* Pair ij's reversed row entries [from, to) (entry e: lag k2 - e) against
- * wheel j's forces for the step whose ring index is ir:
- * sum K_ij[p][k] Q_j(step - k). */
-static double pair_sum(const wr_train *t, int ij, int j, size_t row, size_t ir, int from, int to)
-{
-    const double *ring = t->ring + (size_t)j * 2 * t->Lr + ir + (t->Lr - (size_t)t->k2[ij]) + from;
-    row += (size_t)from;
-    const double *a = t->krevf[ij] ? NULL : t->krev[ij] + row;
-    const float *af = t->krevf[ij] ? t->krevf[ij] + row : NULL;
-    return t->N == 1 ? dot1(a, af, ring, to - from) : dotn(a, af, ring, to - from);
-}
-
-/* How many leading entries of pair ij's reversed row have lags k > v P. */
-static int older(const wr_train *t, int ij, int v)
-{
-    long n = (long)t->k2[ij] - (long)v * t->P;
-    return n < 0 ? 0 : n > t->cnt[ij] ? t->cnt[ij] : (int)n;
-}
-
-/* h_i of the current step (phase p) into t->h; at a first visit also the
- * cycle's later visits' sums over the forces known now. */
-static void history_sums(wr_train *t, int p)
-{
-    int N = t->N, P = t->P, i, j, v;
-    size_t steps = t->steps, cyc = (size_t)t->blk * P, ir = steps % t->Lr;
-    int u = (int)(steps % cyc), visit = u / P;
-    for (i = 0; i < N; i++) {
-        double h = visit ? t->pend[(size_t)i * cyc + u] : 0.0, *pend = t->pend + (size_t)i * cyc;
-        if (visit == 0)
-            for (v = 1; v < t->blk; v++)
-                pend[u + v * P] = 0.0;
-        for (j = 0; j < N; j++) {
-            int ij = i * N + j, c = t->cnt[ij];
-            size_t row = (size_t)((p + t->shift[ij]) % P) * c;
-            if (c <= 0)
-                continue;
-            if (visit) {
-                h += pair_sum(t, ij, j, row, ir, older(t, ij, visit), c);
-                continue;
-            }
-            h += pair_sum(t, ij, j, row, ir, 0, c);
-            for (v = 1; v < t->blk; v++) {
-                int n = older(t, ij, v);
-                if (n > 0)
-                    pend[u + v * P] += pair_sum(t, ij, j, row, (steps + (size_t)v * P) % t->Lr, 0, n);
-            }
-        }
-        t->h[i] = h;
-    }
-}
 
 /* ------------------------------------------------------------ create */
 
@@ -361,235 +86,6 @@ static int check_cfg(const wr_kernel_set *set, const wr_train_config *cfg, wr_er
     return WR_OK;
 }
 
-/* Static loads Q0 = fc - Kc z(Q0) (wr_train.h, "Static start"), with the
- * condensation x_o = to - To z of the other dofs. */
-static int statics(wr_train *t, const wr_vehicle_config *v, const wr_kernel_set *set, wr_error *err)
-{
-    int N = t->N, n = t->n, no = n - N, i, j, a, b, it, st = WR_OK, nonzero = 0;
-    double *Koo = NULL, *rhs = NULL, *Kc = NULL, *fc = NULL, *S = NULL, *Jm = NULL, *r = NULL;
-    int *piv = NULL;
-    const double *K = v->stiffness;
-#define KK(i, j) (K ? K[(size_t)(i) * n + (j)] : 0.0)
-    Kc = calloc((size_t)N * N, sizeof *Kc);
-    fc = calloc((size_t)N, sizeof *fc);
-    S = calloc((size_t)N * N, sizeof *S);
-    Jm = calloc((size_t)N * N, sizeof *Jm);
-    r = calloc((size_t)N, sizeof *r);
-    piv = calloc((size_t)(n + 1), sizeof *piv);
-    if (no > 0) {
-        Koo = malloc(sizeof(double) * no * no);
-        rhs = malloc(sizeof(double) * no * (N + 1));
-    }
-    if (!Kc || !fc || !S || !Jm || !r || !piv || (no > 0 && (!Koo || !rhs))) {
-        st = wr__err(err, WR_ENOMEM, "out of memory");
-        goto done;
-    }
-    for (a = 0; a < no; a++) {
-        for (b = 0; b < no; b++)
-            Koo[a * no + b] = KK(t->odof[a], t->odof[b]);
-        for (j = 0; j < N; j++)
-            rhs[a * (N + 1) + j] = KK(t->odof[a], t->wd[j]);
-        rhs[a * (N + 1) + N] = v->force[t->odof[a]];
-    }
-    if (no > 0) {
-        /* positive definite: every other dof held by springs */
-        double *tmp = malloc(sizeof(double) * no * no);
-        int ok;
-        if (!tmp) {
-            st = wr__err(err, WR_ENOMEM, "out of memory");
-            goto done;
-        }
-        ok = wr__pos_def(Koo, no, tmp);
-        free(tmp);
-        if (!ok || wr__lu_solve(no, Koo, N + 1, rhs, piv)) {
-            st = wr__err(err, WR_EINVAL, "static start: the vehicle's non-wheel dofs are not all "
-                         "held by springs (stiffness K_oo not positive definite); use WR_START_REST");
-            goto done;
-        }
-        for (a = 0; a < no; a++) {
-            for (j = 0; j < N; j++)
-                t->To[a * N + j] = rhs[a * (N + 1) + j];
-            t->to[a] = rhs[a * (N + 1) + N];
-        }
-    }
-    /* Kc = K_ww - K_wo To, fc = f_w - K_wo to */
-    for (i = 0; i < N; i++) {
-        fc[i] = v->force[t->wd[i]];
-        for (a = 0; a < no; a++)
-            fc[i] -= KK(t->wd[i], t->odof[a]) * t->to[a];
-        for (j = 0; j < N; j++) {
-            double k = KK(t->wd[i], t->wd[j]);
-            for (a = 0; a < no; a++)
-                k -= KK(t->wd[i], t->odof[a]) * t->To[a * N + j];
-            Kc[i * N + j] = k;
-            nonzero |= (k != 0);
-        }
-    }
-    for (i = 0; i < N; i++)
-        t->Q0[i] = fc[i];
-    if (nonzero) {
-        /* moving static compliances at phase0 */
-        for (i = 0; i < N; i++)
-            for (j = 0; j < N; j++) {
-                int f, L, k;
-                const double *T = wr_kernel_set_table(set, i, j, &f, &L);
-                double sum = 0;
-                for (k = 0; k < L; k++)
-                    sum += T[(size_t)t->phase0 * L + k];
-                S[i * N + j] = sum;
-            }
-        for (it = 0; it < 100; it++) {
-            double upd = 0, mx = 0;
-            for (i = 0; i < N; i++)
-                if (!(t->Q0[i] > 0)) {
-                    st = wr__err(err, WR_EINVAL, "static start: wheel %d carries no load (%g N): the "
-                                 "vehicle lifts it; use WR_START_REST", i, t->Q0[i]);
-                    goto done;
-                }
-            for (i = 0; i < N; i++) {
-                double zi = 0;
-                for (j = 0; j < N; j++)
-                    zi += S[i * N + j] * t->Q0[j];
-                r[i] = zi + pow(t->Q0[i] / t->hertz[i], 2.0 / 3.0); /* z_i */
-            }
-            for (i = 0; i < N; i++) {
-                double res = t->Q0[i] - fc[i];
-                for (j = 0; j < N; j++)
-                    res += Kc[i * N + j] * r[j];
-                for (j = 0; j < N; j++) {
-                    double dz = 0;
-                    int l;
-                    for (l = 0; l < N; l++)
-                        dz += Kc[i * N + l] * (S[l * N + j] + (l == j ? 2.0 / 3.0 *
-                              pow(t->Q0[j] / t->hertz[j], 2.0 / 3.0) / t->Q0[j] : 0.0));
-                    Jm[i * N + j] = (i == j) + dz;
-                }
-                t->dn[i] = -res;
-            }
-            if (wr__lu_solve(N, Jm, 1, t->dn, piv))
-                break;
-            for (i = 0; i < N; i++) {
-                double qn = t->Q0[i] + t->dn[i];
-                if (qn < 0.5 * t->Q0[i]) /* keep the loads positive while converging */
-                    qn = 0.5 * t->Q0[i];
-                upd = fmax(upd, fabs(qn - t->Q0[i]));
-                mx = fmax(mx, fabs(qn));
-                t->Q0[i] = qn;
-            }
-            if (upd <= 1e-13 * mx)
-                break;
-        }
-        if (it == 100) {
-            st = wr__err(err, WR_EINTERNAL, "static start: the static loads did not converge");
-            goto done;
-        }
-    }
-    for (i = 0; i < N; i++)
-        if (!(t->Q0[i] >= 0) || !isfinite(t->Q0[i])) {
-            st = wr__err(err, WR_EINVAL, "static start: wheel %d has the static load %g N: the "
-                         "vehicle lifts it; use WR_START_REST", i, t->Q0[i]);
-            goto done;
-        }
-done:
-#undef KK
-    free(Koo);
-    free(rhs);
-    free(Kc);
-    free(fc);
-    free(S);
-    free(Jm);
-    free(r);
-    free(piv);
-    return st;
-}
-
-/* Nyquist response W (N x N) of the discrete vehicle, z = -W q at zeta = -1
- * (rigid: -dt^2 / (12 M)).  Needs Phi, Gd, G1 (general) or h6 (rigid). */
-static int nyquist_vehicle(const wr_train *t, double *W)
-{
-    int N = t->N, n = t->n, m = 2 * n, i, j, st = 0;
-    double *IP, *R;
-    int *piv;
-    if (t->rigid) {
-        for (i = 0; i < N; i++)
-            for (j = 0; j < N; j++)
-                W[i * N + j] = i == j ? -0.5 * t->h6[t->wd[i]] : 0.0; /* -dt^2/(12 M) */
-        return 0;
-    }
-    IP = malloc(sizeof(double) * m * m);
-    R = malloc(sizeof(double) * m * N);
-    piv = malloc(sizeof(int) * m);
-    if (!IP || !R || !piv)
-        st = -1;
-    else {
-        /* (I + Phi) Y = (2 G1 - G0) E = (G1 - Gd) E, W = Y at the wheel rows */
-        for (i = 0; i < m * m; i++)
-            IP[i] = t->Phi[i] + (i / m == i % m);
-        for (i = 0; i < m; i++)
-            for (j = 0; j < N; j++)
-                R[i * N + j] = t->G1[i * n + t->wd[j]] - t->Gd[i * n + t->wd[j]];
-        st = wr__lu_solve(m, IP, N, R, piv);
-        if (!st)
-            for (i = 0; i < N; i++)
-                for (j = 0; j < N; j++)
-                    W[i * N + j] = R[t->wd[i] * N + j];
-    }
-    free(IP);
-    free(R);
-    free(piv);
-    return st;
-}
-
-/* The step limit (wr_train.h) from the built stepper. */
-static int dt_limit(const wr_train *t, const wr_vehicle_config *v, const wr_kernel_set *set,
-                    double *dt_max, wr_error *err)
-{
-    int N = t->N, P = t->P, i, j, p;
-    double *W = malloc(sizeof(double) * N * N), lim = HUGE_VAL;
-    if (!W)
-        return wr__err(err, WR_ENOMEM, "out of memory");
-    if (nyquist_vehicle(t, W)) {
-        free(W);
-        return wr__err(err, WR_ESINGULAR, "vehicle: a mode at exactly the Nyquist frequency (no "
-                       "damping): the step limit is undefined; change the step");
-    }
-    for (i = 0; i < N; i++) {
-        double kH = 1.5 * pow(t->hertz[i], 2.0 / 3.0) * cbrt(t->Q0[i]), knii = 0, off = 0, C, e, meff;
-        for (j = 0; j < N; j++) {
-            int f, L, k;
-            const double *T = wr_kernel_set_table(set, i, j, &f, &L);
-            double mx = 0, mn = 0;
-            for (p = 0; p < P; p++) {
-                double sum = 0;
-                for (k = 0; k < L; k++)
-                    sum += ((f + k) % 2 ? -1.0 : 1.0) * T[(size_t)p * L + k];
-                mx = fmax(mx, fabs(sum));
-                mn = fmin(mn, sum);
-            }
-            if (i == j)
-                knii = mn;
-            else
-                off += mx + fabs(W[i * N + j]);
-        }
-        if (!(kH > 0))
-            continue; /* no load: no Hertz spring */
-        C = 1.0 / kH + knii;
-        e = -W[i * N + i] + off;
-        if (!(C > 0)) {
-            lim = 0;
-            break;
-        }
-        if (!(e > 0))
-            continue;
-        /* W is mass-like at the Nyquist frequency, e ~ dt^2 / (12 m_eff) */
-        meff = (t->rigid && off == 0) ? v->mass[(size_t)t->wd[i] * t->n + t->wd[i]]
-                                      : t->dt * t->dt / (12.0 * e);
-        lim = fmin(lim, DT_MARGIN * sqrt(12.0 * meff * C));
-    }
-    free(W);
-    *dt_max = lim;
-    return WR_OK;
-}
 
 /* Wheel i's offset in steps. */
 static long wheel_steps(const wr_kernel_set *set, int i)
@@ -634,7 +130,7 @@ static wr_train *build(const wr_kernel_set *set, const wr_vehicle_config *v,
             Mmax = f + L - 1;
     }
     t->Lr = (size_t)Mmax + 1;
-    t->blk = history_blocks(N, t->P, Mmax);
+    t->blk = wr__train_cycle_blocks(N, t->P, Mmax);
 #define ALLOC(ptr, count) ((ptr) = calloc((size_t)(count) + 1, sizeof *(ptr)))
     if (!ALLOC(t->wd, N) || !ALLOC(t->wheel_of, n) || !ALLOC(t->hertz, N) || !ALLOC(t->f, n) ||
         !ALLOC(t->h6, n) || !ALLOC(t->hv, n) || !ALLOC(t->H, N * N) || !ALLOC(t->k2, N * N) ||
@@ -746,7 +242,7 @@ static wr_train *build(const wr_kernel_set *set, const wr_vehicle_config *v,
                         t->k0[((size_t)p * N + i) * N + i], t->H[i * N + i]);
                 goto fail;
             }
-    if ((st = statics(t, v, set, err))) {
+    if ((st = wr__train_statics(t, v, set, err))) {
         if (cfg->start == WR_START_STATIC)
             goto fail;
         /* a rest start needs no statics; the loads then only enter the step
@@ -782,7 +278,7 @@ int wr_train_dt_limit(const wr_kernel_set *set, const wr_vehicle_config *vehicle
         return wr__err(err, WR_EINVAL, "dt_max is NULL");
     if (!(t = build(set, vehicle, cfg, err)))
         return err ? err->status : WR_EINVAL;
-    st = dt_limit(t, vehicle, set, dt_max, err);
+    st = wr__train_dt_limit(t, vehicle, set, dt_max, err);
     wr_train_destroy(t);
     return st ? st : wr__err(err, WR_OK, "%s", "");
 }
@@ -794,7 +290,7 @@ wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *veh
     double lim;
     if (!t)
         return NULL;
-    if (dt_limit(t, vehicle, set, &lim, err)) {
+    if (wr__train_dt_limit(t, vehicle, set, &lim, err)) {
         wr_train_destroy(t);
         return NULL;
     }
@@ -812,20 +308,6 @@ wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *veh
     return t;
 }
 
-int wr__train_history_blocks(wr_train *t, int blk)
-{
-    double *pend;
-    int old;
-    if (!t || blk < 1 || blk > 16 || t->steps > 0)
-        return -1;
-    if (!(pend = calloc((size_t)t->N * blk * t->P + 1, sizeof *pend)))
-        return -1;
-    free(t->pend);
-    t->pend = pend;
-    old = t->blk;
-    t->blk = blk;
-    return old;
-}
 
 void wr__train_set_info(wr_train *t, double v_cr, double V)
 {
@@ -887,7 +369,7 @@ int wr_train_step(wr_train *t, const double *r, double *out)
     k0 = t->k0 + (size_t)p * N * N;
     x = t->y;
     v = t->y + n;
-    history_sums(t, p);
+    wr__train_history_sums(t, p);
     /* the new state is formed in scratch and committed only if finite */
     if (t->steps == 0) {
         for (i = 0; i < N; i++) {
@@ -946,7 +428,7 @@ int wr_train_step(wr_train *t, const double *r, double *out)
             /* the single-wheel equation, exactly as it always was */
             double A = t->A[0], B = t->B[0];
             if (A > 0) {
-                if (hertz_root(A, B * t->hertz[0], t->delta[0], &t->dl[0]))
+                if (wr__hertz_root(A, B * t->hertz[0], t->delta[0], &t->dl[0]))
                     return wr__msg(t->errmsg, WR_EINTERNAL,
                                    "Hertz iteration did not converge at step %zu", t->steps);
             } else
@@ -954,7 +436,7 @@ int wr_train_step(wr_train *t, const double *r, double *out)
         } else {
             for (i = 0; i < N; i++)
                 t->dl[i] = t->delta[i];
-            if (coupled_root(t))
+            if (wr__train_coupled_root(t))
                 return wr__msg(t->errmsg, WR_EINTERNAL,
                                "coupled Hertz iteration did not converge at step %zu", t->steps);
         }
