@@ -258,6 +258,101 @@ typedef struct wr_vehicle_config {
 } wr_vehicle_config;
 
 /* ------------------------------------------------------------------ */
+/* Vehicle interface                                                    */
+/* ------------------------------------------------------------------ */
+
+/* The stepper talks to the vehicle only through these operations on an
+ * opaque content (in the manner of SUNDIALS' vectors: a table of function
+ * pointers and a content pointer).  The linear vehicle above is one
+ * implementation (wr_vehicle_linear_model), the bump-stop vehicle below a
+ * second; a user may supply a third.  N wheels, n dofs; z are the wheel
+ * displacements (m, downward), Q the contact forces on the wheels (N,
+ * upward on the wheel, downward on the rail), both [N].
+ *
+ * A step is predict, then correct, then commit; a step the stepper refuses
+ * stops after predict or correct, and the vehicle must then be as before
+ * the step (predict and correct only stage: nothing is kept until commit).
+ * Over the step the contact forces are linear in time; the vehicle's wheel
+ * displacements at the step's end must be z = zhat - H Q_n exactly for the
+ * zhat and H that predict returned (a non-linear vehicle linearises, or
+ * chooses its regime, at the start of the step).  Return 0 for success;
+ * start and correct return 1 + the first dof whose staged state is not
+ * finite; statics and nyquist a negative status. */
+typedef struct wr_vehicle_ops {
+    /* Stage the initial state: the wheels at z, the other dofs in static
+     * equilibrium with them (static_start = 1) or at 0 (0: a rest start),
+     * velocities zero, the step's contact forces Q. */
+    int (*start)(void *content, int static_start, const double *z, const double *Q);
+    /* This step's wheel displacements zhat with zero contact forces at its
+     * end, and the instantaneous compliance H [N][N] (m/N, symmetric). */
+    int (*predict)(void *content, double *zhat, double *H);
+    /* Stage the step's end for its contact forces Q; the wheels into z. */
+    int (*correct)(void *content, const double *Q, double *z);
+    /* Keep the staged state. */
+    void (*commit)(void *content);
+    /* Statics: with the wheels held at z and loaded by Q (the other dofs in
+     * equilibrium), the wheels' out-of-balance force res = Q - Q_v(z) (N)
+     * and J = d res / d z [N][N] (N/m).  WR_EINVAL if the vehicle has no
+     * static equilibrium (a dof not held by springs). */
+    int (*statics)(void *content, const double *z, const double *Q, double *res, double *J);
+    /* Step limit: the discrete vehicle's response at the Nyquist frequency,
+     * z = -W Q [N][N] (m/N; -dt^2 / (12 m) for a rigid wheel of mass m), and
+     * mass[i] = m when wheel i is such a lone rigid mass, else 0. */
+    int (*nyquist)(void *content, double *W, double *mass);
+    /* The constant forces at the wheel dofs (N): a rest start's loads for
+     * the step limit when the vehicle has no statics. */
+    void (*wheel_force)(void *content, double *f);
+    /* The committed state: x [n], v [n] (either may be NULL). */
+    void (*state)(const void *content, double *x, double *v);
+    /* Free the content (NULL: the caller keeps it). */
+    void (*destroy)(void *content);
+} wr_vehicle_ops;
+
+typedef struct wr_vehicle_model {
+    const wr_vehicle_ops *ops;
+    void *content; /* passed to every operation; one stepper at a time */
+    int dofs, wheels;
+    double dt;     /* the step it was discretised for (s): the set's */
+} wr_vehicle_model;
+
+/** The linear vehicle (wr_vehicle_config) as a model at step dt (s): the
+ *  content owned by the model (destroy set).  Checks as wr_train_create.
+ *  @return WR_OK or an error (model zeroed). */
+WR_API int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
+                                   wr_error *err);
+
+/* A bump stop: a one-sided spring between dofs a and b (b = -1: the
+ * ground) that acts when the relative displacement d = x_a - x_b (m,
+ * measured from the unloaded vehicle, x = 0) exceeds gap (>= 0):
+ * a force stiffness (d - gap) pushing a back and b forward.  Between
+ * steps the stop is open or closed by the state at the step's start. */
+typedef struct wr_bump_stop {
+    int dof_a, dof_b;
+    double gap;       /* m, >= 0 */
+    double stiffness; /* N/m, > 0 */
+} wr_bump_stop;
+
+#define WR_BUMP_STOPS_MAX 4
+
+/** The linear vehicle v with `stops` (1..WR_BUMP_STOPS_MAX) bump stops, at
+ *  step dt: one exact discretisation per regime (2^stops, each as the
+ *  linear vehicle's with the closed stops' springs added), the regime of a
+ *  step chosen by the state at its start (an error of first order in dt at
+ *  the steps where a stop opens or closes).  Never closed: the linear
+ *  vehicle bit for bit; always closed with gap 0: the linear vehicle with
+ *  the stops' springs, bit for bit.  Statics: the regime consistent with
+ *  the static state.  Step limit: for each wheel the worst regime's
+ *  Nyquist response.  @return WR_OK or an error naming the stop. */
+WR_API int wr_vehicle_bumpstop_model(const wr_vehicle_config *v, int stops,
+                                     const wr_bump_stop *stop, double dt,
+                                     wr_vehicle_model *model, wr_error *err);
+
+/** Free a model's content (its destroy operation) and zero it; NULL and a
+ *  zeroed model are no-ops.  A model given to wr_train_create_model belongs
+ *  to the stepper. */
+WR_API void wr_vehicle_model_free(wr_vehicle_model *model);
+
+/* ------------------------------------------------------------------ */
 /* N-wheel contact stepper                                             */
 /* ------------------------------------------------------------------ */
 
@@ -284,6 +379,13 @@ WR_API int wr_train_dt_limit(const wr_kernel_set *set, const wr_vehicle_config *
  *  @return the stepper or NULL with *err filled. */
 WR_API wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *vehicle,
                                  const wr_train_config *cfg, wr_error *err);
+/** A stepper on a vehicle model (see "Vehicle interface"): model->dt must
+ *  be the set's dt, model->wheels its wheels.  The stepper takes the model
+ *  (its content is destroyed with the stepper, or at once on failure, by
+ *  ops->destroy when set) and zeroes *model.  Refusals as wr_train_create.
+ *  @return the stepper or NULL with *err filled. */
+WR_API wr_train *wr_train_create_model(const wr_kernel_set *set, wr_vehicle_model *model,
+                                       const wr_train_config *cfg, wr_error *err);
 WR_API void wr_train_destroy(wr_train *t);
 WR_API const char *wr_train_errmsg(const wr_train *t);
 WR_API int wr_train_wheels(const wr_train *t);

@@ -1,5 +1,6 @@
-/* train.c — the N-wheel contact stepper (see wr_train.h); wr_contact
- * (contact.c) is its N = 1 case. */
+/* train.c — the N-wheel contact stepper (see wr_train.h): create as named
+ * steps, the step, the accessors.  wr_contact (contact.c) is its N = 1
+ * case; the vehicle is reached only through its operations. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,62 +10,63 @@
 
 #define ROUGHNESS_MAX 1.0 /* m: the largest roughness or defect depth a step accepts */
 
-/* ------------------------------------------------------------ create */
+/* ------------------------------------------------------------ destroy */
+
+static void free_tables(train_tables *tb, int N)
+{
+    int i;
+    if (tb->krev && tb->owner)
+        for (i = 0; i < N * N; i++)
+            if (tb->owner[i]) {
+                free(tb->krev[i]);
+                free(tb->krevf[i]);
+            }
+    free(tb->krev);
+    free(tb->krevf);
+    free(tb->shift);
+    free(tb->owner);
+    free(tb->k2);
+    free(tb->cnt);
+    free(tb->k0);
+}
+
+static void free_work(train_work *w)
+{
+    free(w->h);
+    free(w->A);
+    free(w->B);
+    free(w->J);
+    free(w->dl);
+    free(w->dn);
+    free(w->q);
+    free(w->s);
+    free(w->tr);
+    free(w->wn);
+    free(w->Qn);
+    free(w->zh);
+    free(w->zn);
+    free(w->H);
+    free(w->o);
+    free(w->piv);
+}
 
 void wr_train_destroy(wr_train *t)
 {
-    int i;
     if (!t)
         return;
-    if (t->krev && t->owner)
-        for (i = 0; i < t->N * t->N; i++)
-            if (t->owner[i]) {
-                free(t->krev[i]);
-                free(t->krevf[i]);
-            }
-    free(t->krev);
-    free(t->krevf);
-    free(t->shift);
-    free(t->owner);
-    free(t->wd);
-    free(t->wheel_of);
+    free_tables(&t->tab, t->N);
+    free_work(&t->ws);
+    free(t->hist.ring);
+    free(t->hist.pend);
     free(t->hertz);
-    free(t->f);
-    free(t->h6);
-    free(t->hv);
-    free(t->Phi);
-    free(t->Gd);
-    free(t->G1);
-    free(t->H);
-    free(t->k2);
-    free(t->cnt);
-    free(t->k0);
-    free(t->ring);
-    free(t->pend);
     free(t->Q0);
-    free(t->To);
-    free(t->to);
-    free(t->odof);
-    free(t->lost);
-    free(t->y);
-    free(t->F);
     free(t->delta);
-    free(t->yh);
-    free(t->h);
-    free(t->A);
-    free(t->B);
-    free(t->J);
-    free(t->dl);
-    free(t->dn);
-    free(t->q);
-    free(t->s);
-    free(t->Qn);
-    free(t->wn);
-    free(t->o);
-    free(t->tr);
-    free(t->piv);
+    free(t->lost);
+    wr_vehicle_model_free(&t->veh);
     free(t);
 }
+
+/* ------------------------------------------------------------ create steps */
 
 static int check_cfg(const wr_kernel_set *set, const wr_train_config *cfg, wr_error *err)
 {
@@ -86,6 +88,65 @@ static int check_cfg(const wr_kernel_set *set, const wr_train_config *cfg, wr_er
     return WR_OK;
 }
 
+static int check_model(const wr_kernel_set *set, const wr_vehicle_model *m, wr_error *err)
+{
+    const wr_vehicle_ops *o = m ? m->ops : NULL;
+    int N = wr_kernel_set_wheels(set);
+    double dt;
+    wr_kernel_set_size(set, NULL, NULL, &dt, NULL);
+    if (!o || !o->start || !o->predict || !o->correct || !o->commit || !o->statics ||
+        !o->nyquist || !o->wheel_force || !o->state)
+        return wr__err(err, WR_EINVAL, "vehicle model: %s", !m ? "NULL" : "an operation is NULL");
+    if (m->wheels != N)
+        return wr__err(err, WR_EINVAL, "vehicle wheels = %d: the kernel set has %d", m->wheels, N);
+    if (m->dofs < N)
+        return wr__err(err, WR_EINVAL, "vehicle dofs = %d: must be >= wheels = %d", m->dofs, N);
+    if (!(fabs(m->dt - dt) <= 1e-12 * dt))
+        return wr__err(err, WR_EINVAL, "vehicle model dt = %g s: the kernel set's is %g s", m->dt, dt);
+    return WR_OK;
+}
+
+/* The scalars, and the near-critical flag from the set's kernel. */
+static void set_scalars(wr_train *t, const wr_kernel_set *set, const wr_train_config *cfg)
+{
+    const wr_kernel *K = wr_kernel_set_kernel(set);
+    double vcr = wr_kernel_critical_speed(K), step;
+    int i, Mmax = 0, N = wr_kernel_set_wheels(set);
+    t->N = N;
+    t->n = t->veh.dofs;
+    t->start = cfg->start;
+    t->phase0 = cfg->phase0;
+    wr_kernel_set_size(set, &t->P, NULL, &t->dt, &step);
+    t->info = (vcr > 0 && step / t->dt >= WR_CRITICAL_RATIO * vcr) ? WR_INFO_NEAR_CRITICAL : 0;
+    for (i = 0; i < N * N; i++) {
+        int f, L;
+        wr_kernel_set_table(set, i / N, i % N, &f, &L);
+        if (L > 0 && f + L - 1 > Mmax)
+            Mmax = f + L - 1;
+    }
+    t->hist.Lr = (size_t)Mmax + 1;
+    t->hist.blk = wr__train_cycle_blocks(N, t->P, Mmax);
+}
+
+#define ALLOC(ptr, count) ((ptr) = calloc((size_t)(count) + 1, sizeof *(ptr)))
+
+static int allocate(wr_train *t)
+{
+    int N = t->N, n = t->n;
+    train_tables *tb = &t->tab;
+    train_work *w = &t->ws;
+    int ok = ALLOC(tb->k2, N * N) && ALLOC(tb->cnt, N * N) && ALLOC(tb->krev, N * N) &&
+             ALLOC(tb->krevf, N * N) && ALLOC(tb->shift, N * N) && ALLOC(tb->owner, N * N) &&
+             ALLOC(tb->k0, (size_t)t->P * N * N);
+    ok = ok && ALLOC(t->hist.ring, 2 * t->hist.Lr * N) &&
+         ALLOC(t->hist.pend, (size_t)N * t->hist.blk * t->P);
+    ok = ok && ALLOC(t->hertz, N) && ALLOC(t->Q0, N) && ALLOC(t->delta, N) && ALLOC(t->lost, N);
+    ok = ok && ALLOC(w->h, N) && ALLOC(w->A, N) && ALLOC(w->B, N * N) && ALLOC(w->J, N * N) &&
+         ALLOC(w->dl, N) && ALLOC(w->dn, N) && ALLOC(w->q, N) && ALLOC(w->s, N) &&
+         ALLOC(w->tr, N) && ALLOC(w->wn, N) && ALLOC(w->Qn, N) && ALLOC(w->zh, N) &&
+         ALLOC(w->zn, N) && ALLOC(w->H, N * N) && ALLOC(w->o, 3 * N) && ALLOC(w->piv, N + n);
+    return ok ? WR_OK : WR_ENOMEM;
+}
 
 /* Wheel i's offset in steps. */
 static long wheel_steps(const wr_kernel_set *set, int i)
@@ -95,202 +156,194 @@ static long wheel_steps(const wr_kernel_set *set, int i)
     return lround(wr_kernel_set_offset(set, i) / step);
 }
 
-/* Everything but the stability check. */
-static wr_train *build(const wr_kernel_set *set, const wr_vehicle_config *v,
+/* A pair whose table is an earlier owning pair's with rows shifted (the
+ * same offset difference: K_ij[p] = T_D[p + A_i]) shares that copy. */
+static int share_rows(wr_train *t, const wr_kernel_set *set, int ij, const double *T, int f, int L)
+{
+    train_tables *tb = &t->tab;
+    int N = t->N, i = ij / N, j = ij % N, ab, p;
+    long Ai = wheel_steps(set, i), D = Ai - wheel_steps(set, j);
+    for (ab = 0; ab < ij; ab++) {
+        int a = ab / N, b2 = ab % N, fa, La, found = 1;
+        long Aa = wheel_steps(set, a), sh;
+        const double *Ta = wr_kernel_set_table(set, a, b2, &fa, &La);
+        if (!tb->owner[ab] || Aa - wheel_steps(set, b2) != D || fa != f || La != L)
+            continue;
+        sh = ((Ai - Aa) % t->P + t->P) % t->P; /* row p of ij = row p + sh of ab */
+        for (p = 0; p < t->P && found; p++)
+            found = !memcmp(T + (size_t)p * L, Ta + (size_t)((p + sh) % t->P) * L,
+                            sizeof(double) * L);
+        if (found) {
+            tb->krev[ij] = tb->krev[ab];
+            tb->krevf[ij] = tb->krevf[ab];
+            tb->shift[ij] = (int)((tb->shift[ab] + sh) % t->P);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* Pair ij's reversed history lags k2 .. k1 (self pairs in double, cross
+ * pairs in single precision). */
+static int reverse_rows(wr_train *t, int ij, const double *T, int f, int L)
+{
+    train_tables *tb = &t->tab;
+    int c = tb->cnt[ij], k2 = tb->k2[ij], p, tt;
+    tb->owner[ij] = 1;
+    if (ij / t->N == ij % t->N) {
+        if (!(tb->krev[ij] = malloc(((size_t)t->P * c + 1) * sizeof(double))))
+            return WR_ENOMEM;
+        for (p = 0; p < t->P; p++)
+            for (tt = 0; tt < c; tt++)
+                tb->krev[ij][(size_t)p * c + tt] = T[(size_t)p * L + (k2 - tt - f)];
+    } else {
+        if (!(tb->krevf[ij] = malloc(((size_t)t->P * c + 1) * sizeof(float))))
+            return WR_ENOMEM;
+        for (p = 0; p < t->P; p++)
+            for (tt = 0; tt < c; tt++)
+                tb->krevf[ij][(size_t)p * c + tt] = (float)T[(size_t)p * L + (k2 - tt - f)];
+    }
+    return WR_OK;
+}
+
+/* The tables: reversed history lags and the lag-0 coefficients. */
+static int copy_tables(wr_train *t, const wr_kernel_set *set)
+{
+    int N = t->N, ij, p;
+    for (ij = 0; ij < N * N; ij++) {
+        int f, L, k1;
+        const double *T = wr_kernel_set_table(set, ij / N, ij % N, &f, &L);
+        if (L == 0)
+            continue;
+        for (p = 0; p < t->P; p++)
+            if (f == 0)
+                t->tab.k0[(size_t)p * N * N + ij] = T[(size_t)p * L];
+        k1 = f > 1 ? f : 1;
+        t->tab.k2[ij] = f + L - 1;
+        t->tab.cnt[ij] = t->tab.k2[ij] - k1 + 1;
+        if (t->tab.cnt[ij] <= 0) {
+            t->tab.k2[ij] = t->tab.cnt[ij] = 0;
+            continue;
+        }
+        if (!share_rows(t, set, ij, T, f, L) && reverse_rows(t, ij, T, f, L))
+            return WR_ENOMEM;
+    }
+    return WR_OK;
+}
+
+/* The rail's lag-0 compliance plus the vehicle's instantaneous one must be
+ * positive on every wheel at every phase (the vehicle's H as its first
+ * predict gives it, before the start). */
+static int check_instantaneous(wr_train *t, wr_error *err)
+{
+    int N = t->N, p, i;
+    t->veh.ops->predict(t->veh.content, t->ws.zh, t->ws.H);
+    for (p = 0; p < t->P; p++)
+        for (i = 0; i < N; i++) {
+            double k0 = t->tab.k0[((size_t)p * N + i) * N + i], Hi = t->ws.H[i * N + i];
+            if (!(k0 + Hi > 0))
+                return wr__err(err, WR_EINVAL, "kernel K_%d%d[%d][0] = %g m/N: with the vehicle's "
+                               "instantaneous compliance %g m/N the sum must be > 0", i, i, p, k0,
+                               Hi);
+        }
+    return WR_OK;
+}
+
+/* The static loads; a rest start needs none (its loads then only enter the
+ * step limit: the constant forces on the wheels). */
+static int start_loads(wr_train *t, const wr_kernel_set *set, wr_error *err)
+{
+    int st = wr__train_statics(t, set, err), i;
+    if (!st || t->start == WR_START_STATIC)
+        return st;
+    t->veh.ops->wheel_force(t->veh.content, t->Q0);
+    for (i = 0; i < t->N; i++)
+        t->Q0[i] = fmax(0.0, t->Q0[i]);
+    wr__err(err, WR_OK, "%s", "");
+    return WR_OK;
+}
+
+/* The history before step 0: the static loads (static start) or none. */
+static void fill_ring(wr_train *t)
+{
+    size_t l, Lr2 = 2 * t->hist.Lr;
+    int i;
+    for (i = 0; i < t->N; i++) {
+        double q = t->start == WR_START_STATIC ? t->Q0[i] : 0.0;
+        for (l = 0; l < Lr2; l++)
+            t->hist.ring[(size_t)i * Lr2 + l] = q;
+    }
+}
+
+/* Everything but the stability check; takes the model (also on failure). */
+static wr_train *build(const wr_kernel_set *set, wr_vehicle_model *model,
                        const wr_train_config *cfg, wr_error *err)
 {
     wr_train *t;
-    int N, n, i, j, p, rigid = 0, st, Mmax = 0;
-    if (check_cfg(set, cfg, err))
-        return NULL;
-    N = wr_kernel_set_wheels(set);
-    if (wr__vehicle_check(v, N, &rigid, err))
-        return NULL;
-    n = v->dofs;
-    if (!(t = calloc(1, sizeof *t))) {
-        wr__err(err, WR_ENOMEM, "out of memory");
+    int st;
+    if ((st = check_cfg(set, cfg, err)) || (st = check_model(set, model, err)) ||
+        !(t = calloc(1, sizeof *t))) {
+        if (!st)
+            wr__err(err, WR_ENOMEM, "out of memory");
+        wr_vehicle_model_free(model);
         return NULL;
     }
-    t->N = N;
-    t->n = n;
-    t->rigid = rigid;
-    t->start = cfg->start;
-    t->phase0 = cfg->phase0;
-    wr_kernel_set_size(set, &t->P, NULL, &t->dt, NULL);
-    {
-        const wr_kernel *K = wr_kernel_set_kernel(set);
-        double vcr = wr_kernel_critical_speed(K), step;
-        wr_kernel_set_size(set, NULL, NULL, NULL, &step);
-        t->info = (vcr > 0 && step / t->dt >= WR_CRITICAL_RATIO * vcr) ? WR_INFO_NEAR_CRITICAL : 0;
+    t->veh = *model;
+    memset(model, 0, sizeof *model);
+    set_scalars(t, set, cfg);
+    if ((st = allocate(t)) || (st = copy_tables(t, set))) {
+        wr__err(err, st, "out of memory for a %d-wheel stepper", t->N);
+        wr_train_destroy(t);
+        return NULL;
     }
-    for (i = 0; i < N * N; i++) {
-        int f, L;
-        wr_kernel_set_table(set, i / N, i % N, &f, &L);
-        if (L > 0 && f + L - 1 > Mmax)
-            Mmax = f + L - 1;
+    memcpy(t->hertz, cfg->hertz, sizeof(double) * t->N);
+    if ((st = check_instantaneous(t, err)) || (st = start_loads(t, set, err))) {
+        wr_train_destroy(t);
+        return NULL;
     }
-    t->Lr = (size_t)Mmax + 1;
-    t->blk = wr__train_cycle_blocks(N, t->P, Mmax);
-#define ALLOC(ptr, count) ((ptr) = calloc((size_t)(count) + 1, sizeof *(ptr)))
-    if (!ALLOC(t->wd, N) || !ALLOC(t->wheel_of, n) || !ALLOC(t->hertz, N) || !ALLOC(t->f, n) ||
-        !ALLOC(t->h6, n) || !ALLOC(t->hv, n) || !ALLOC(t->H, N * N) || !ALLOC(t->k2, N * N) ||
-        !ALLOC(t->cnt, N * N) || !ALLOC(t->krev, N * N) || !ALLOC(t->krevf, N * N) || !ALLOC(t->shift, N * N) || !ALLOC(t->owner, N * N) || !ALLOC(t->k0, (size_t)t->P * N * N) ||
-        !ALLOC(t->ring, 2 * t->Lr * N) || !ALLOC(t->pend, (size_t)N * t->blk * t->P) || !ALLOC(t->Q0, N) || !ALLOC(t->To, (n - N) * N) ||
-        !ALLOC(t->to, n - N) || !ALLOC(t->odof, n - N) || !ALLOC(t->lost, N) || !ALLOC(t->y, 2 * n) ||
-        !ALLOC(t->F, n) || !ALLOC(t->delta, N) || !ALLOC(t->yh, 2 * n + N) || !ALLOC(t->h, N) ||
-        !ALLOC(t->A, N) || !ALLOC(t->B, N * N) || !ALLOC(t->J, N * N) || !ALLOC(t->dl, N) ||
-        !ALLOC(t->dn, N) || !ALLOC(t->q, N) || !ALLOC(t->s, N) || !ALLOC(t->Qn, N) ||
-        !ALLOC(t->wn, N) || !ALLOC(t->o, 3 * N) || !ALLOC(t->tr, N) || !ALLOC(t->piv, N + n))
-        goto nomem;
-    for (i = 0; i < n; i++) {
-        t->f[i] = v->force[i];
-        t->wheel_of[i] = -1;
-    }
-    for (i = 0; i < N; i++) {
-        t->wd[i] = v->wheel_dof[i];
-        t->wheel_of[t->wd[i]] = i;
-        t->hertz[i] = cfg->hertz[i];
-    }
-    for (i = 0, j = 0; i < n; i++)
-        if (t->wheel_of[i] < 0)
-            t->odof[j++] = i;
-    if (rigid) {
-        for (i = 0; i < n; i++) {
-            double M = v->mass[(size_t)i * n + i];
-            t->h6[i] = t->dt * t->dt / (6.0 * M);
-            t->hv[i] = 0.5 * t->dt / M;
-        }
-        for (i = 0; i < N; i++)
-            t->H[i * N + i] = t->h6[t->wd[i]];
-    } else {
-        size_t m2 = 2 * (size_t)n;
-        t->Phi = malloc(m2 * m2 * sizeof(double));
-        t->Gd = malloc(m2 * n * sizeof(double));
-        t->G1 = malloc(m2 * n * sizeof(double));
-        if (!t->Phi || !t->Gd || !t->G1)
-            goto nomem;
-        if (wr__vehicle_discretise(v, t->dt, t->Phi, t->Gd, t->G1, err))
-            goto fail;
-        for (i = 0; i < (int)(m2 * n); i++)
-            t->Gd[i] -= t->G1[i];
-        for (i = 0; i < N; i++)
-            for (j = 0; j < N; j++)
-                t->H[i * N + j] = t->G1[(size_t)t->wd[i] * n + t->wd[j]];
-    }
-    /* tables: reversed history lags and the lag-0 coefficients */
-    for (i = 0; i < N; i++)
-        for (j = 0; j < N; j++) {
-            int ij = i * N + j, f, L, k1, k2, c, tt;
-            const double *T = wr_kernel_set_table(set, i, j, &f, &L);
-            if (L == 0)
-                continue;
-            for (p = 0; p < t->P; p++)
-                if (f == 0)
-                    t->k0[((size_t)p * N + i) * N + j] = T[(size_t)p * L];
-            k1 = f > 1 ? f : 1;
-            k2 = f + L - 1;
-            c = k2 - k1 + 1;
-            if (c <= 0)
-                continue;
-            t->k2[ij] = k2;
-            t->cnt[ij] = c;
-            /* a pair whose table is an earlier pair's with rows shifted (the
-             * same offset difference: K_ij[p] = T_D[p + A_i]) shares its copy */
-            {
-                long Ai = wheel_steps(set, i), D = Ai - wheel_steps(set, j);
-                int ab, found = 0;
-                for (ab = 0; ab < ij && !found; ab++) {
-                    int a = ab / N, b2 = ab % N, fa, La;
-                    long Aa = wheel_steps(set, a), sh;
-                    const double *Ta = wr_kernel_set_table(set, a, b2, &fa, &La);
-                    if (!t->owner[ab] || Aa - wheel_steps(set, b2) != D || fa != f || La != L)
-                        continue;
-                    sh = ((Ai - Aa) % t->P + t->P) % t->P; /* row p of ij = row p + sh of ab */
-                    found = 1;
-                    for (p = 0; p < t->P && found; p++)
-                        found = !memcmp(T + (size_t)p * L, Ta + (size_t)((p + sh) % t->P) * L,
-                                        sizeof(double) * L);
-                    if (found) {
-                        t->krev[ij] = t->krev[ab];
-                        t->krevf[ij] = t->krevf[ab];
-                        t->shift[ij] = (int)((t->shift[ab] + sh) % t->P);
-                    }
-                }
-                if (found)
-                    continue;
-            }
-            t->owner[ij] = 1;
-            if (i == j) {
-                if (!(t->krev[ij] = malloc(((size_t)t->P * c + 1) * sizeof(double))))
-                    goto nomem;
-                for (p = 0; p < t->P; p++)
-                    for (tt = 0; tt < c; tt++)
-                        t->krev[ij][(size_t)p * c + tt] = T[(size_t)p * L + (k2 - tt - f)];
-            } else {
-                if (!(t->krevf[ij] = malloc(((size_t)t->P * c + 1) * sizeof(float))))
-                    goto nomem;
-                for (p = 0; p < t->P; p++)
-                    for (tt = 0; tt < c; tt++)
-                        t->krevf[ij][(size_t)p * c + tt] = (float)T[(size_t)p * L + (k2 - tt - f)];
-            }
-        }
-    for (p = 0; p < t->P; p++)
-        for (i = 0; i < N; i++)
-            if (!(t->k0[((size_t)p * N + i) * N + i] + t->H[i * N + i] > 0)) {
-                wr__err(err, WR_EINVAL, "kernel K_%d%d[%d][0] = %g m/N: with the vehicle's "
-                        "instantaneous compliance %g m/N the sum must be > 0", i, i, p,
-                        t->k0[((size_t)p * N + i) * N + i], t->H[i * N + i]);
-                goto fail;
-            }
-    if ((st = wr__train_statics(t, v, set, err))) {
-        if (cfg->start == WR_START_STATIC)
-            goto fail;
-        /* a rest start needs no statics; the loads then only enter the step
-         * limit: use the constant forces on the wheels */
-        for (i = 0; i < N; i++)
-            t->Q0[i] = fmax(0.0, v->force[t->wd[i]]);
-        wr__err(err, WR_OK, "%s", "");
-    }
-    {
-        double q;
-        size_t l;
-        for (i = 0; i < N; i++) {
-            q = cfg->start == WR_START_STATIC ? t->Q0[i] : 0.0;
-            for (l = 0; l < 2 * t->Lr; l++)
-                t->ring[(size_t)i * 2 * t->Lr + l] = q;
-        }
-    }
+    fill_ring(t);
     return t;
-#undef ALLOC
-nomem:
-    wr__err(err, WR_ENOMEM, "out of memory for a %d-wheel stepper", N);
-fail:
-    wr_train_destroy(t);
-    return NULL;
+}
+
+/* The linear vehicle of a configuration as a model at the set's step. */
+static int linear_model(const wr_kernel_set *set, const wr_vehicle_config *v,
+                        const wr_train_config *cfg, wr_vehicle_model *m, wr_error *err)
+{
+    int rigid = 0, st;
+    double dt;
+    memset(m, 0, sizeof *m);
+    if ((st = check_cfg(set, cfg, err)) ||
+        (st = wr__vehicle_check(v, wr_kernel_set_wheels(set), &rigid, err)))
+        return st;
+    wr_kernel_set_size(set, NULL, NULL, &dt, NULL);
+    return wr__vehicle_linear_model(v, dt, rigid, m, err);
 }
 
 int wr_train_dt_limit(const wr_kernel_set *set, const wr_vehicle_config *vehicle,
                       const wr_train_config *cfg, double *dt_max, wr_error *err)
 {
+    wr_vehicle_model m;
     wr_train *t;
     int st;
     if (!dt_max)
         return wr__err(err, WR_EINVAL, "dt_max is NULL");
-    if (!(t = build(set, vehicle, cfg, err)))
+    if ((st = linear_model(set, vehicle, cfg, &m, err)))
+        return st;
+    if (!(t = build(set, &m, cfg, err)))
         return err ? err->status : WR_EINVAL;
-    st = wr__train_dt_limit(t, vehicle, set, dt_max, err);
+    st = wr__train_dt_limit(t, set, dt_max, err);
     wr_train_destroy(t);
     return st ? st : wr__err(err, WR_OK, "%s", "");
 }
 
-wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *vehicle,
-                          const wr_train_config *cfg, wr_error *err)
+wr_train *wr_train_create_model(const wr_kernel_set *set, wr_vehicle_model *model,
+                                const wr_train_config *cfg, wr_error *err)
 {
-    wr_train *t = build(set, vehicle, cfg, err);
+    wr_train *t = build(set, model, cfg, err);
     double lim;
     if (!t)
         return NULL;
-    if (wr__train_dt_limit(t, vehicle, set, &lim, err)) {
+    if (wr__train_dt_limit(t, set, &lim, err)) {
         wr_train_destroy(t);
         return NULL;
     }
@@ -308,6 +361,14 @@ wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *veh
     return t;
 }
 
+wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *vehicle,
+                          const wr_train_config *cfg, wr_error *err)
+{
+    wr_vehicle_model m;
+    if (linear_model(set, vehicle, cfg, &m, err))
+        return NULL;
+    return wr_train_create_model(set, &m, cfg, err);
+}
 
 void wr__train_set_info(wr_train *t, double v_cr, double V)
 {
@@ -334,26 +395,16 @@ int wr_train_vehicle_state(const wr_train *t, double *x, double *v)
 {
     if (!t)
         return WR_EINVAL;
-    if (x)
-        memcpy(x, t->y, sizeof(double) * t->n);
-    if (v)
-        memcpy(v, t->y + t->n, sizeof(double) * t->n);
+    t->veh.ops->state(t->veh.content, x, v);
     return WR_OK;
 }
 
 /* ------------------------------------------------------------ the step */
 
-int wr_train_step(wr_train *t, const double *r, double *out)
+static int check_roughness(wr_train *t, const double *r)
 {
-    int N, n, i, j, p, st = WR_OK;
-    size_t ir;
-    const double *k0;
-    double *x, *v, *yh = NULL;
-    if (!t)
-        return WR_EINVAL;
-    N = t->N;
-    n = t->n;
-    for (i = 0; r && i < N; i++) {
+    int i;
+    for (i = 0; r && i < t->N; i++) {
         if (!wr__finite(r[i]))
             return wr__msg(t->errmsg, WR_EINVAL, "roughness r[%d] = %g m at step %zu: must be finite",
                            i, r[i], t->steps);
@@ -364,142 +415,133 @@ int wr_train_step(wr_train *t, const double *r, double *out)
                            "contact model: |r| must be at most %g m", i, r[i], t->steps,
                            ROUGHNESS_MAX);
     }
-    p = (int)(((size_t)t->phase0 + t->steps) % (size_t)t->P);
-    ir = t->steps % t->Lr;
-    k0 = t->k0 + (size_t)p * N * N;
-    x = t->y;
-    v = t->y + n;
-    wr__train_history_sums(t, p);
-    /* the new state is formed in scratch and committed only if finite */
-    if (t->steps == 0) {
-        for (i = 0; i < N; i++) {
-            double Q;
-            if (t->start == WR_START_STATIC) {
-                Q = t->Q0[i];
-                t->dl[i] = pow(Q / t->hertz[i], 2.0 / 3.0);
-            } else {
-                Q = 0;
-                t->dl[i] = 0;
-            }
-            t->Qn[i] = Q;
-        }
-        for (i = 0; i < N; i++) {
-            double w = 0, ri = r ? r[i] : 0.0;
-            for (j = 0; j < N; j++)
-                w = (j == 0) ? k0[i * N] * t->Qn[0] : w + k0[i * N + j] * t->Qn[j];
-            t->wn[i] = w + t->h[i];
-            /* wheel on the deflected rail, compressed by delta (static) or touching (rest) */
-            t->yh[t->wd[i]] = t->start == WR_START_STATIC ? t->wn[i] + t->dl[i] + ri : ri;
-        }
-        yh = t->yh;
-        for (i = 0; i < n - N; i++) {
-            double xo = 0;
-            if (t->start == WR_START_STATIC) {
-                xo = t->to[i];
-                for (j = 0; j < N; j++)
-                    xo -= t->To[i * N + j] * yh[t->wd[j]];
-            }
-            yh[t->odof[i]] = xo;
-        }
-        for (i = 0; i < n; i++)
-            yh[n + i] = 0.0;
-    } else {
-        /* predictor: the state with this step's contact forces zero */
-        if (t->rigid) {
-            for (i = 0; i < n; i++)
-                t->yh[i] = x[i] + t->dt * v[i] + t->h6[i] * (2.0 * t->F[i] + t->f[i]);
-        } else {
-            int m = 2 * n, a, b;
-            for (a = 0; a < m; a++) {
-                double s = 0;
-                for (b = 0; b < m; b++)
-                    s += t->Phi[a * m + b] * t->y[b];
-                for (b = 0; b < n; b++)
-                    s += t->Gd[a * n + b] * t->F[b] + t->G1[a * n + b] * t->f[b];
-                t->yh[a] = s;
-            }
-        }
-        for (i = 0; i < N; i++) {
-            t->A[i] = t->yh[t->wd[i]] - t->h[i] - (r ? r[i] : 0.0);
-            for (j = 0; j < N; j++)
-                t->B[i * N + j] = k0[i * N + j] + t->H[i * N + j];
-        }
-        if (N == 1) {
-            /* the single-wheel equation, exactly as it always was */
-            double A = t->A[0], B = t->B[0];
-            if (A > 0) {
-                if (wr__hertz_root(A, B * t->hertz[0], t->delta[0], &t->dl[0]))
-                    return wr__msg(t->errmsg, WR_EINTERNAL,
-                                   "Hertz iteration did not converge at step %zu", t->steps);
-            } else
-                t->dl[0] = 0;
-        } else {
-            for (i = 0; i < N; i++)
-                t->dl[i] = t->delta[i];
-            if (wr__train_coupled_root(t))
-                return wr__msg(t->errmsg, WR_EINTERNAL,
-                               "coupled Hertz iteration did not converge at step %zu", t->steps);
-        }
-        for (i = 0; i < N; i++) {
-            double d = t->dl[i];
-            t->Qn[i] = d > 0 ? t->hertz[i] * d * sqrt(d) : 0.0;
-        }
-        for (i = 0; i < N; i++) {
-            double w = 0;
-            for (j = 0; j < N; j++)
-                w = (j == 0) ? k0[i * N] * t->Qn[0] : w + k0[i * N + j] * t->Qn[j];
-            t->wn[i] = w + t->h[i];
-        }
-        /* corrector: this step's forces; velocities */
-        if (t->rigid) {
-            for (i = 0; i < n; i++) {
-                int wi = t->wheel_of[i];
-                double Q = wi >= 0 ? t->Qn[wi] : 0.0;
-                t->yh[n + i] = v[i] + t->hv[i] * (t->F[i] + (t->f[i] - Q));
-                t->yh[i] = t->yh[i] - t->h6[i] * Q;
-            }
-        } else {
-            int m = 2 * n, a;
-            for (a = 0; a < m; a++)
-                for (j = 0; j < N; j++)
-                    t->yh[a] -= t->G1[a * n + t->wd[j]] * t->Qn[j];
-        }
-        yh = t->yh;
+    return WR_OK;
+}
+
+/* w = h + K0 Q of this step's forces into ws.wn. */
+static void rail_deflection(wr_train *t, const double *k0)
+{
+    int N = t->N, i, j;
+    for (i = 0; i < N; i++) {
+        double w = 0;
+        for (j = 0; j < N; j++)
+            w = (j == 0) ? k0[i * N] * t->ws.Qn[0] : w + k0[i * N + j] * t->ws.Qn[j];
+        t->ws.wn[i] = w + t->ws.h[i];
     }
-    for (i = 0; i < N; i++)
-        if (!isfinite(t->Qn[i]) || !isfinite(t->wn[i]))
-            return wr__msg(t->errmsg, WR_EINVAL,
-                           "step %zu overflows (contact force %g N at wheel %d, roughness %g m): "
-                           "the inputs are far outside the model's range", t->steps, t->Qn[i], i,
-                           r ? r[i] : 0.0);
-    for (i = 0; i < 2 * n; i++)
-        if (!isfinite(yh[i]))
-            return wr__msg(t->errmsg, WR_EINVAL,
-                           "step %zu overflows (vehicle dof %d): the inputs are far outside the "
-                           "model's range", t->steps, i % n);
-    /* commit */
-    memcpy(t->y, yh, sizeof(double) * 2 * n);
-    for (i = 0; i < n; i++) {
-        int wi = t->wheel_of[i];
-        t->F[i] = t->f[i] - (wi >= 0 ? t->Qn[wi] : 0.0);
+}
+
+/* Step 0: the wheels on the deflected rail, compressed by delta (static)
+ * or touching it (rest); the vehicle's start staged.  Returns its status. */
+static int first_step(wr_train *t, const double *r, const double *k0)
+{
+    int N = t->N, i, stat = t->start == WR_START_STATIC;
+    for (i = 0; i < N; i++) {
+        t->ws.Qn[i] = stat ? t->Q0[i] : 0.0;
+        t->ws.dl[i] = stat ? pow(t->Q0[i] / t->hertz[i], 2.0 / 3.0) : 0.0;
+    }
+    rail_deflection(t, k0);
+    for (i = 0; i < N; i++) {
+        double ri = r ? r[i] : 0.0;
+        t->ws.zn[i] = stat ? t->ws.wn[i] + t->ws.dl[i] + ri : ri;
+    }
+    return t->veh.ops->start(t->veh.content, stat, t->ws.zn, t->ws.Qn);
+}
+
+/* A later step: the vehicle's prediction, the coupled Hertz equations
+ * delta = A - B Q(delta), the forces, the vehicle's correction.  Returns
+ * the vehicle's status, or a negative status (message set). */
+static int next_step(wr_train *t, const double *r, const double *k0)
+{
+    int N = t->N, i, j;
+    train_work *w = &t->ws;
+    t->veh.ops->predict(t->veh.content, w->zh, w->H);
+    for (i = 0; i < N; i++) {
+        w->A[i] = w->zh[i] - w->h[i] - (r ? r[i] : 0.0);
+        for (j = 0; j < N; j++)
+            w->B[i * N + j] = k0[i * N + j] + w->H[i * N + j];
+    }
+    if (N == 1) {
+        /* the single-wheel equation, exactly as it always was */
+        double A = w->A[0], B = w->B[0];
+        if (A > 0) {
+            if (wr__hertz_root(A, B * t->hertz[0], t->delta[0], &w->dl[0]))
+                return wr__msg(t->errmsg, WR_EINTERNAL,
+                               "Hertz iteration did not converge at step %zu", t->steps);
+        } else
+            w->dl[0] = 0;
+    } else {
+        for (i = 0; i < N; i++)
+            w->dl[i] = t->delta[i];
+        if (wr__train_coupled_root(t))
+            return wr__msg(t->errmsg, WR_EINTERNAL,
+                           "coupled Hertz iteration did not converge at step %zu", t->steps);
     }
     for (i = 0; i < N; i++) {
-        double *ring = t->ring + (size_t)i * 2 * t->Lr;
-        int lost = t->steps > 0 && !(t->dl[i] > 0);
+        double d = w->dl[i];
+        w->Qn[i] = d > 0 ? t->hertz[i] * d * sqrt(d) : 0.0;
+    }
+    rail_deflection(t, k0);
+    return t->veh.ops->correct(t->veh.content, w->Qn, w->zn);
+}
+
+/* Refuse a step whose forces, rail or vehicle are not finite. */
+static int check_overflow(wr_train *t, const double *r, int vehicle_bad)
+{
+    int i;
+    for (i = 0; i < t->N; i++)
+        if (!isfinite(t->ws.Qn[i]) || !isfinite(t->ws.wn[i]))
+            return wr__msg(t->errmsg, WR_EINVAL,
+                           "step %zu overflows (contact force %g N at wheel %d, roughness %g m): "
+                           "the inputs are far outside the model's range", t->steps, t->ws.Qn[i],
+                           i, r ? r[i] : 0.0);
+    if (vehicle_bad > 0)
+        return wr__msg(t->errmsg, WR_EINVAL,
+                       "step %zu overflows (vehicle dof %d): the inputs are far outside the "
+                       "model's range", t->steps, vehicle_bad - 1);
+    return WR_OK;
+}
+
+/* Keep the step: vehicle, compressions, lost contacts, ring, outputs. */
+static int commit(wr_train *t, double *out)
+{
+    int N = t->N, i, st = WR_OK;
+    size_t ir = t->steps % t->hist.Lr;
+    t->veh.ops->commit(t->veh.content);
+    for (i = 0; i < N; i++) {
+        double *ring = t->hist.ring + (size_t)i * 2 * t->hist.Lr, d = t->ws.dl[i];
+        int lost = t->steps > 0 && !(d > 0);
         if (lost)
             st = WR_INFO_CONTACT_LOST;
         t->lost[i] += (size_t)lost;
         /* N = 1 keeps the single-wheel guess (0 after separation) */
-        t->delta[i] = (N == 1 && !(t->dl[i] > 0)) ? 0.0 : t->dl[i];
-        ring[ir] = ring[ir + t->Lr] = t->Qn[i];
+        t->delta[i] = (N == 1 && !(d > 0)) ? 0.0 : d;
+        ring[ir] = ring[ir + t->hist.Lr] = t->ws.Qn[i];
         if (out) {
-            out[3 * i] = t->Qn[i];
-            out[3 * i + 1] = t->wn[i];
-            out[3 * i + 2] = t->y[t->wd[i]];
+            out[3 * i] = t->ws.Qn[i];
+            out[3 * i + 1] = t->ws.wn[i];
+            out[3 * i + 2] = t->ws.zn[i];
         }
     }
     t->steps++;
-    return st | t->info;
+    return st;
+}
+
+int wr_train_step(wr_train *t, const double *r, double *out)
+{
+    int p, st;
+    const double *k0;
+    if (!t)
+        return WR_EINVAL;
+    if ((st = check_roughness(t, r)))
+        return st;
+    p = (int)(((size_t)t->phase0 + t->steps) % (size_t)t->P);
+    k0 = t->tab.k0 + (size_t)p * t->N * t->N;
+    wr__train_history_sums(t, p);
+    /* the new state is staged and committed only if finite */
+    st = t->steps == 0 ? first_step(t, r, k0) : next_step(t, r, k0);
+    if (st < 0 || (st = check_overflow(t, r, st)))
+        return st;
+    return commit(t, out) | t->info;
 }
 
 int wr_train_run(wr_train *t, size_t n, const double *r, double *force, double *rail, double *wheel)
@@ -510,7 +552,7 @@ int wr_train_run(wr_train *t, size_t n, const double *r, double *force, double *
     if (!t)
         return WR_EINVAL;
     N = t->N;
-    o = t->o;
+    o = t->ws.o;
     for (s = 0; s < n; s++) {
         int st = wr_train_step(t, r ? r + s * N : NULL, o);
         if (st < 0)

@@ -41,9 +41,9 @@ static double residual(const wr_train *t, const double *d, double *q, double *re
     for (j = 0; j < N; j++)
         q[j] = hertz_q(t->hertz[j], d[j]);
     for (i = 0; i < N; i++) {
-        double r = d[i] - t->A[i];
+        double r = d[i] - t->ws.A[i];
         for (j = 0; j < N; j++)
-            r += t->B[i * N + j] * q[j];
+            r += t->ws.B[i * N + j] * q[j];
         res[i] = r;
         s2 += r * r;
     }
@@ -51,17 +51,17 @@ static double residual(const wr_train *t, const double *d, double *q, double *re
 }
 
 /* The coupled Hertz equations delta = A - B Q(delta) (wr_train.h):
- * Newton with step halving, then nonlinear Gauss-Seidel.  t->dl holds the
+ * Newton with step halving, then nonlinear Gauss-Seidel.  t->ws.dl holds the
  * guess and receives the root. */
 int wr__train_coupled_root(wr_train *t)
 {
     int N = t->N, i, j, it, h;
     double scale = 0, f2;
-    double *d = t->dl, *res = t->dn, *q = t->q, *s = t->s;
+    double *d = t->ws.dl, *res = t->ws.dn, *q = t->ws.q, *s = t->ws.s;
     for (i = 0; i < N; i++) {
-        scale = fmax(scale, fabs(t->A[i]));
+        scale = fmax(scale, fabs(t->ws.A[i]));
         if (!isfinite(d[i]))
-            d[i] = t->A[i];
+            d[i] = t->ws.A[i];
     }
     if (!(scale > 0))
         scale = 1e-300;
@@ -71,24 +71,24 @@ int wr__train_coupled_root(wr_train *t)
         for (i = 0; i < N; i++) {
             for (j = 0; j < N; j++) {
                 double dq = d[j] > 0 ? 1.5 * t->hertz[j] * sqrt(d[j]) : 0.0;
-                t->J[i * N + j] = (i == j) + t->B[i * N + j] * dq;
+                t->ws.J[i * N + j] = (i == j) + t->ws.B[i * N + j] * dq;
             }
             s[i] = -res[i];
         }
-        if (wr__lu_solve(N, t->J, 1, s, t->piv))
+        if (wr__lu_solve(N, t->ws.J, 1, s, t->ws.piv))
             break;
         for (h = 0; h < 40; h++) {
             for (i = 0; i < N; i++)
-                t->tr[i] = d[i] + lam * s[i];
-            fn = residual(t, t->tr, q, t->wn);
+                t->ws.tr[i] = d[i] + lam * s[i];
+            fn = residual(t, t->ws.tr, q, t->ws.wn);
             if (fn < f2 || fn == 0)
                 break;
             lam *= 0.5;
         }
         for (i = 0; i < N; i++) {
-            upd = fmax(upd, fabs(t->tr[i] - d[i]));
-            d[i] = t->tr[i];
-            res[i] = t->wn[i];
+            upd = fmax(upd, fabs(t->ws.tr[i] - d[i]));
+            d[i] = t->ws.tr[i];
+            res[i] = t->ws.wn[i];
         }
         f2 = fn;
         if (upd <= 1e-14 * scale || f2 == 0)
@@ -100,12 +100,12 @@ int wr__train_coupled_root(wr_train *t)
     for (it = 0; it < 1000; it++) {
         double upd = 0;
         for (i = 0; i < N; i++) {
-            double a = t->A[i], di;
+            double a = t->ws.A[i], di;
             for (j = 0; j < N; j++)
                 if (j != i)
-                    a -= t->B[i * N + j] * hertz_q(t->hertz[j], d[j]);
+                    a -= t->ws.B[i * N + j] * hertz_q(t->hertz[j], d[j]);
             if (a > 0) {
-                if (wr__hertz_root(a, t->B[i * N + i] * t->hertz[i], d[i], &di))
+                if (wr__hertz_root(a, t->ws.B[i * N + i] * t->hertz[i], d[i], &di))
                     return -1;
             } else
                 di = a;

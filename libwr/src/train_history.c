@@ -81,35 +81,35 @@ int wr__train_cycle_blocks(int N, int P, int cnt)
  * sum K_ij[p][k] Q_j(step - k). */
 static double pair_sum(const wr_train *t, int ij, int j, size_t row, size_t ir, int from, int to)
 {
-    const double *ring = t->ring + (size_t)j * 2 * t->Lr + ir + (t->Lr - (size_t)t->k2[ij]) + from;
+    const double *ring = t->hist.ring + (size_t)j * 2 * t->hist.Lr + ir + (t->hist.Lr - (size_t)t->tab.k2[ij]) + from;
     row += (size_t)from;
-    const double *a = t->krevf[ij] ? NULL : t->krev[ij] + row;
-    const float *af = t->krevf[ij] ? t->krevf[ij] + row : NULL;
+    const double *a = t->tab.krevf[ij] ? NULL : t->tab.krev[ij] + row;
+    const float *af = t->tab.krevf[ij] ? t->tab.krevf[ij] + row : NULL;
     return t->N == 1 ? dot1(a, af, ring, to - from) : dotn(a, af, ring, to - from);
 }
 
 /* How many leading entries of pair ij's reversed row have lags k > v P. */
 static int older(const wr_train *t, int ij, int v)
 {
-    long n = (long)t->k2[ij] - (long)v * t->P;
-    return n < 0 ? 0 : n > t->cnt[ij] ? t->cnt[ij] : (int)n;
+    long n = (long)t->tab.k2[ij] - (long)v * t->P;
+    return n < 0 ? 0 : n > t->tab.cnt[ij] ? t->tab.cnt[ij] : (int)n;
 }
 
-/* h_i of the current step (phase p) into t->h; at a first visit also the
+/* h_i of the current step (phase p) into t->ws.h; at a first visit also the
  * cycle's later visits' sums over the forces known now. */
 void wr__train_history_sums(wr_train *t, int p)
 {
     int N = t->N, P = t->P, i, j, v;
-    size_t steps = t->steps, cyc = (size_t)t->blk * P, ir = steps % t->Lr;
+    size_t steps = t->steps, cyc = (size_t)t->hist.blk * P, ir = steps % t->hist.Lr;
     int u = (int)(steps % cyc), visit = u / P;
     for (i = 0; i < N; i++) {
-        double h = visit ? t->pend[(size_t)i * cyc + u] : 0.0, *pend = t->pend + (size_t)i * cyc;
+        double h = visit ? t->hist.pend[(size_t)i * cyc + u] : 0.0, *pend = t->hist.pend + (size_t)i * cyc;
         if (visit == 0)
-            for (v = 1; v < t->blk; v++)
+            for (v = 1; v < t->hist.blk; v++)
                 pend[u + v * P] = 0.0;
         for (j = 0; j < N; j++) {
-            int ij = i * N + j, c = t->cnt[ij];
-            size_t row = (size_t)((p + t->shift[ij]) % P) * c;
+            int ij = i * N + j, c = t->tab.cnt[ij];
+            size_t row = (size_t)((p + t->tab.shift[ij]) % P) * c;
             if (c <= 0)
                 continue;
             if (visit) {
@@ -117,13 +117,13 @@ void wr__train_history_sums(wr_train *t, int p)
                 continue;
             }
             h += pair_sum(t, ij, j, row, ir, 0, c);
-            for (v = 1; v < t->blk; v++) {
+            for (v = 1; v < t->hist.blk; v++) {
                 int n = older(t, ij, v);
                 if (n > 0)
-                    pend[u + v * P] += pair_sum(t, ij, j, row, (steps + (size_t)v * P) % t->Lr, 0, n);
+                    pend[u + v * P] += pair_sum(t, ij, j, row, (steps + (size_t)v * P) % t->hist.Lr, 0, n);
             }
         }
-        t->h[i] = h;
+        t->ws.h[i] = h;
     }
 }
 
@@ -135,9 +135,9 @@ int wr__train_history_blocks(wr_train *t, int blk)
         return -1;
     if (!(pend = calloc((size_t)t->N * blk * t->P + 1, sizeof *pend)))
         return -1;
-    free(t->pend);
-    t->pend = pend;
-    old = t->blk;
-    t->blk = blk;
+    free(t->hist.pend);
+    t->hist.pend = pend;
+    old = t->hist.blk;
+    t->hist.blk = blk;
     return old;
 }

@@ -37,4 +37,55 @@ int wr__pos_def(const double *X, int n, double *a);
  * Returns 0 or -1 when a pivot is below 1e-300 or not finite. */
 int wr__lu_solve(int m, double *A, int nrhs, double *b, int *piv);
 
+/* ------------------------------------------------------------------ */
+/* One linear discretisation and one vehicle state (vehicle_linear.c):  */
+/* the linear vehicle of the interface, and the bump-stop vehicle's     */
+/* regimes (vehicle_bumpstop.c).                                        */
+
+typedef struct wr__vdisc {
+    int n, N, rigid;
+    double dt;
+    int *wd;              /* [N] wheel dofs */
+    int *wheel_of;        /* [n] wheel at a dof, -1 */
+    int *odof;            /* [n - N] the other dofs */
+    double *f;            /* [n] constant forces */
+    double *h6, *hv;      /* [n] rigid: dt^2/(6 M), dt/(2 M) */
+    double *mw;           /* [N] rigid: the wheel masses */
+    double *Phi, *Gd, *G1; /* general: [2n][2n], G0 - G1 and G1 [2n][n] */
+    double *H;            /* [N][N] instantaneous compliance E^T G1 E */
+    int statics_st;       /* WR_OK, or WR_EINVAL: K_oo not positive definite */
+    double *To, *to;      /* statics of the other dofs: x_o = to - To z */
+    double *Kc, *fc;      /* wheel loads on wheels held at z: Q = fc - Kc z */
+} wr__vdisc;
+
+typedef struct wr__vstate {
+    double *y;  /* [2n] x then v */
+    double *yh; /* [2n] the staged state */
+    double *F;  /* [n] the last step's force u = f - E Q */
+    double *Q;  /* [N] the staged contact forces */
+} wr__vstate;
+
+/* For a checked configuration (wr__vehicle_check) at step dt. */
+wr__vdisc *wr__vdisc_create(const wr_vehicle_config *v, double dt, int rigid, wr_error *err);
+void wr__vdisc_destroy(wr__vdisc *d);
+wr__vstate *wr__vstate_create(int n, int N);
+void wr__vstate_destroy(wr__vstate *s);
+
+/* The operations of wr_vehicle_ops on one discretisation (wr_train.h). */
+int wr__vdisc_start(const wr__vdisc *d, wr__vstate *s, int static_start, const double *z,
+                    const double *Q);
+void wr__vdisc_predict(const wr__vdisc *d, wr__vstate *s, double *zhat, double *H);
+int wr__vdisc_correct(const wr__vdisc *d, wr__vstate *s, const double *Q, double *z);
+void wr__vdisc_commit(const wr__vdisc *d, wr__vstate *s);
+int wr__vdisc_statics(const wr__vdisc *d, const double *z, const double *Q, double *res, double *J);
+int wr__vdisc_nyquist(const wr__vdisc *d, double *W, double *mass);
+
+/* The linear vehicle's model for a checked configuration (rigid as
+ * wr__vehicle_check found it). */
+int wr__vehicle_linear_model(const wr_vehicle_config *v, double dt, int rigid,
+                             wr_vehicle_model *model, wr_error *err);
+
+/* s->F = f - E s->Q with this discretisation's constant forces. */
+void wr__vdisc_forces(const wr__vdisc *d, wr__vstate *s);
+
 #endif

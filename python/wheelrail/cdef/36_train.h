@@ -30,6 +30,23 @@ typedef struct wr_vehicle_config {
     const double *force;
     const int *wheel_dof;
 } wr_vehicle_config;
+typedef struct wr_vehicle_ops wr_vehicle_ops;
+typedef struct wr_vehicle_model {
+    const wr_vehicle_ops *ops;
+    void *content;
+    int dofs, wheels;
+    double dt;
+} wr_vehicle_model;
+int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
+                            wr_error *err);
+typedef struct wr_bump_stop {
+    int dof_a, dof_b;
+    double gap;
+    double stiffness;
+} wr_bump_stop;
+int wr_vehicle_bumpstop_model(const wr_vehicle_config *v, int stops, const wr_bump_stop *stop,
+                              double dt, wr_vehicle_model *model, wr_error *err);
+void wr_vehicle_model_free(wr_vehicle_model *model);
 typedef struct wr_train_config {
     const double *hertz;
     int start;
@@ -40,6 +57,8 @@ int wr_train_dt_limit(const wr_kernel_set *set, const wr_vehicle_config *vehicle
                       const wr_train_config *cfg, double *dt_max, wr_error *err);
 wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *vehicle,
                           const wr_train_config *cfg, wr_error *err);
+wr_train *wr_train_create_model(const wr_kernel_set *set, wr_vehicle_model *model,
+                                const wr_train_config *cfg, wr_error *err);
 void wr_train_destroy(wr_train *t);
 const char *wr_train_errmsg(const wr_train *t);
 int wr_train_wheels(const wr_train *t);
