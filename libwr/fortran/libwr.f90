@@ -132,6 +132,18 @@ module libwr
     integer(c_int) :: start, phase0
   end type wr_train_config
 
+  ! a vehicle model: operations and content are the library's (or a C user's)
+  type, bind(c) :: wr_vehicle_model
+    type(c_ptr) :: ops, content
+    integer(c_int) :: dofs, wheels
+    real(c_double) :: dt
+  end type wr_vehicle_model
+
+  type, bind(c) :: wr_bump_stop
+    integer(c_int) :: dof_a, dof_b
+    real(c_double) :: gap, stiffness
+  end type wr_bump_stop
+
   ! ---------------------------------------------------------------- functions
   interface
     ! wr.h: version, status and messages
@@ -825,6 +837,41 @@ module libwr
       type(wr_error), intent(out) :: err
       type(c_ptr) :: wr_train_create
     end function wr_train_create
+
+    function wr_vehicle_linear_model(v, dt, model, err) bind(c, name="wr_vehicle_linear_model")
+      import :: wr_vehicle_config, c_double, wr_vehicle_model, wr_error, c_int
+      type(wr_vehicle_config), intent(in) :: v
+      real(c_double), value :: dt
+      type(wr_vehicle_model), intent(out) :: model
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_vehicle_linear_model
+    end function wr_vehicle_linear_model
+
+    function wr_vehicle_bumpstop_model(v, stops, stop, dt, model, err) &
+        bind(c, name="wr_vehicle_bumpstop_model")
+      import :: wr_vehicle_config, c_int, wr_bump_stop, c_double, wr_vehicle_model, wr_error
+      type(wr_vehicle_config), intent(in) :: v
+      integer(c_int), value :: stops
+      type(wr_bump_stop), intent(in) :: stop(*)
+      real(c_double), value :: dt
+      type(wr_vehicle_model), intent(out) :: model
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_vehicle_bumpstop_model
+    end function wr_vehicle_bumpstop_model
+
+    subroutine wr_vehicle_model_free(model) bind(c, name="wr_vehicle_model_free")
+      import :: wr_vehicle_model
+      type(wr_vehicle_model), intent(inout) :: model
+    end subroutine wr_vehicle_model_free
+
+    function wr_train_create_model(set, model, cfg, err) bind(c, name="wr_train_create_model")
+      import :: c_ptr, wr_vehicle_model, wr_train_config, wr_error
+      type(c_ptr), value :: set
+      type(wr_vehicle_model), intent(inout) :: model
+      type(wr_train_config), intent(in) :: cfg
+      type(wr_error), intent(out) :: err
+      type(c_ptr) :: wr_train_create_model
+    end function wr_train_create_model
 
     subroutine wr_train_destroy(t) bind(c, name="wr_train_destroy")
       import :: c_ptr

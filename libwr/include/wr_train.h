@@ -278,34 +278,47 @@ typedef struct wr_vehicle_config {
  * chooses its regime, at the start of the step).  Return 0 for success;
  * start and correct return 1 + the first dof whose staged state is not
  * finite; statics and nyquist a negative status. */
+/* Stage the initial state: the wheels at z, the other dofs in static
+ * equilibrium with them (static_start = 1) or at 0 (0: a rest start),
+ * velocities zero, the step's contact forces Q. */
+typedef int (*wr_vehicle_start_fn)(void *content, int static_start, const double *z,
+                                   const double *Q);
+/* This step's wheel displacements zhat with zero contact forces at its
+ * end, and the instantaneous compliance H [N][N] (m/N, symmetric).  Also
+ * called once before start, to check H against the rail's compliance. */
+typedef int (*wr_vehicle_predict_fn)(void *content, double *zhat, double *H);
+/* Stage the step's end for its contact forces Q; the wheels into z. */
+typedef int (*wr_vehicle_correct_fn)(void *content, const double *Q, double *z);
+/* Keep the staged state. */
+typedef void (*wr_vehicle_commit_fn)(void *content);
+/* Statics: with the wheels held at z and loaded by Q (the other dofs in
+ * equilibrium), the wheels' out-of-balance force res = Q - Q_v(z) (N)
+ * and J = d res / d z [N][N] (N/m).  WR_EINVAL if the vehicle has no
+ * static equilibrium (a dof not held by springs). */
+typedef int (*wr_vehicle_statics_fn)(void *content, const double *z, const double *Q,
+                                     double *res, double *J);
+/* Step limit: the discrete vehicle's response at the Nyquist frequency,
+ * z = -W Q [N][N] (m/N; -dt^2 / (12 m) for a rigid wheel of mass m), and
+ * mass[i] = m when wheel i is such a lone rigid mass, else 0. */
+typedef int (*wr_vehicle_nyquist_fn)(void *content, double *W, double *mass);
+/* The constant forces at the wheel dofs (N): a rest start's loads for
+ * the step limit when the vehicle has no statics. */
+typedef void (*wr_vehicle_wheel_force_fn)(void *content, double *f);
+/* The committed state: x [n], v [n] (either may be NULL). */
+typedef void (*wr_vehicle_state_fn)(const void *content, double *x, double *v);
+/* Free the content (NULL: the caller keeps it). */
+typedef void (*wr_vehicle_destroy_fn)(void *content);
+
 typedef struct wr_vehicle_ops {
-    /* Stage the initial state: the wheels at z, the other dofs in static
-     * equilibrium with them (static_start = 1) or at 0 (0: a rest start),
-     * velocities zero, the step's contact forces Q. */
-    int (*start)(void *content, int static_start, const double *z, const double *Q);
-    /* This step's wheel displacements zhat with zero contact forces at its
-     * end, and the instantaneous compliance H [N][N] (m/N, symmetric). */
-    int (*predict)(void *content, double *zhat, double *H);
-    /* Stage the step's end for its contact forces Q; the wheels into z. */
-    int (*correct)(void *content, const double *Q, double *z);
-    /* Keep the staged state. */
-    void (*commit)(void *content);
-    /* Statics: with the wheels held at z and loaded by Q (the other dofs in
-     * equilibrium), the wheels' out-of-balance force res = Q - Q_v(z) (N)
-     * and J = d res / d z [N][N] (N/m).  WR_EINVAL if the vehicle has no
-     * static equilibrium (a dof not held by springs). */
-    int (*statics)(void *content, const double *z, const double *Q, double *res, double *J);
-    /* Step limit: the discrete vehicle's response at the Nyquist frequency,
-     * z = -W Q [N][N] (m/N; -dt^2 / (12 m) for a rigid wheel of mass m), and
-     * mass[i] = m when wheel i is such a lone rigid mass, else 0. */
-    int (*nyquist)(void *content, double *W, double *mass);
-    /* The constant forces at the wheel dofs (N): a rest start's loads for
-     * the step limit when the vehicle has no statics. */
-    void (*wheel_force)(void *content, double *f);
-    /* The committed state: x [n], v [n] (either may be NULL). */
-    void (*state)(const void *content, double *x, double *v);
-    /* Free the content (NULL: the caller keeps it). */
-    void (*destroy)(void *content);
+    wr_vehicle_start_fn start;
+    wr_vehicle_predict_fn predict;
+    wr_vehicle_correct_fn correct;
+    wr_vehicle_commit_fn commit;
+    wr_vehicle_statics_fn statics;
+    wr_vehicle_nyquist_fn nyquist;
+    wr_vehicle_wheel_force_fn wheel_force;
+    wr_vehicle_state_fn state;
+    wr_vehicle_destroy_fn destroy;
 } wr_vehicle_ops;
 
 typedef struct wr_vehicle_model {
