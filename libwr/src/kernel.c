@@ -338,168 +338,221 @@ static int check_config(const wr_track *t, const wr_kernel_config *cfg, wr_error
     return WR_OK;
 }
 
+/* ------------------------------------------------------------ create steps */
+
+static void set_scalars(build *b, const wr_track *track, const wr_kernel_config *cfg, int P,
+                        double step)
+{
+    wr_grid_config grid = wr__grid_for_memory(&cfg->grid, cfg->memory);
+    b->track = track;
+    b->P = P;
+    b->step = step;
+    b->dt = step / cfg->speed;
+    b->M = (int)ceil(cfg->memory / b->dt);
+    b->nmax = (P - 1 + b->M) / P;
+    b->ncol = P * (b->nmax + 1);
+    wr__inversion_init(&b->inv, &track->cfg.rail, &grid);
+    b->threads = cfg->threads;
+    b->impl = cfg->builtin_product ? WR__PRODUCT_BUILTIN : WR__PRODUCT_AUTO;
+    b->chunk = wr__product_chunk(b->impl);
+    b->interp = interpolates(cfg, P, step);
+}
+
+/* Fine steps: the plan of exact rows and sources and its arrays (the
+ * exact-source arrays get one element more: a track without attachments
+ * has no exact sources). */
+static int allocate_interp(build *b, const wr_kernel_config *cfg)
+{
+    int P = b->P;
+    if (!b->interp)
+        return WR_OK;
+    if (wr__phases_plan(&b->ph, P, b->step, spacing_of(cfg, P, b->step), &b->track->cfg))
+        return WR_ENOMEM;
+    b->necol = b->ph.ne * (b->nmax + 1);
+    b->Acr = malloc((size_t)b->ph.nc * 2 * b->chunk * sizeof(double));
+    b->Aci = malloc((size_t)b->ph.nc * 2 * b->chunk * sizeof(double));
+    b->Cer = malloc(((size_t)2 * b->chunk * b->necol + 1) * sizeof(double));
+    b->Cei = malloc(((size_t)2 * b->chunk * b->necol + 1) * sizeof(double));
+    b->oute = calloc((size_t)P * b->necol + 1, sizeof(double));
+    return (b->Acr && b->Aci && b->Cer && b->Cei && b->oute) ? WR_OK : WR_ENOMEM;
+}
+
+/* The build's work arrays, the lag work and the table. */
+static int allocate(build *b, lagwork *lw, wr_kernel *K)
+{
+    int P = b->P, nrow = b->interp ? b->ph.nc : P;
+    b->pos = malloc((size_t)P * sizeof *b->pos);
+    b->R = malloc((size_t)b->chunk * P * sizeof *b->R);
+    b->S = malloc((size_t)b->chunk * P * sizeof *b->S);
+    b->lam = malloc((size_t)b->chunk * sizeof *b->lam);
+    b->Ar = malloc((size_t)P * 2 * b->chunk * sizeof(double));
+    b->Ai = malloc((size_t)P * 2 * b->chunk * sizeof(double));
+    b->Cr = malloc((size_t)2 * b->chunk * b->ncol * sizeof(double));
+    b->Ci = malloc((size_t)2 * b->chunk * b->ncol * sizeof(double));
+    b->out = calloc((size_t)nrow * b->ncol, sizeof(double));
+    b->k0 = calloc((size_t)P, sizeof(double));
+    b->solvers = calloc((size_t)b->threads, sizeof *b->solvers);
+    b->status = calloc((size_t)b->threads, sizeof *b->status);
+    lw->tail = calloc((size_t)b->M + 1, sizeof(double));
+    lw->head = calloc((size_t)b->M + 1, sizeof(double));
+    K->table = malloc((size_t)P * (b->M + 1) * sizeof(double));
+    return (K->table && b->pos && b->R && b->S && b->lam && b->Ar && b->Ai && b->Cr && b->Ci &&
+            b->out && b->k0 && b->solvers && b->status && lw->tail && lw->head)
+               ? WR_OK
+               : WR_ENOMEM;
+}
+
+static int create_solvers(build *b, wr_error *err)
+{
+    int w, i;
+    for (w = 0; w < b->threads; w++)
+        if (!(b->solvers[w] = wr_periodic_create(b->track, err)))
+            return err ? err->status : WR_ENOMEM;
+    for (i = 0; i < b->P; i++)
+        b->pos[i] = i * b->step;
+    return WR_OK;
+}
+
+/* The first error status of the workers, with the solver's message. */
+static int workers_status(const build *b, wr_error *err)
+{
+    int w;
+    for (w = 0; w < b->threads; w++)
+        if (b->status[w])
+            return wr__err(err, b->status[w], "%s", wr_periodic_errmsg(b->solvers[w]));
+    return WR_OK;
+}
+
+/* The frequency sum, chunk by chunk. */
+static int frequency_sum(build *b, wr_error *err)
+{
+    int st;
+    for (b->f0 = 0; b->f0 < b->inv.N; b->f0 += (size_t)b->chunk) {
+        b->nf = (b->inv.N - b->f0 < (size_t)b->chunk) ? b->inv.N - b->f0 : (size_t)b->chunk;
+        wr__parallel(b->threads, task_waves, b);
+        if ((st = workers_status(b, err)))
+            return st;
+        wr__parallel(b->threads, task_factors, b);
+        product_chunk(b);
+    }
+    return WR_OK;
+}
+
+/* omega -> 0+: Im G for the head correction, via the same separable form;
+ * the lag corrections; lambda^n at 0+ for the head (Cr reused). */
+static int zero_plus(build *b, lagwork *lw, wr_error *err)
+{
+    wr_periodic *p = b->solvers[0];
+    wr_cplx(*lpow)[2];
+    int st, i;
+    b->f0 = 0;
+    b->nf = 1;
+    if ((st = wr__periodic_bloch_at(p, WR__OMEGA_0PLUS, (size_t)b->P, b->pos, b->R, b->S,
+                                    b->lam[0])))
+        return wr__err(err, st, "%s", wr_periodic_errmsg(p));
+    lw->b = b;
+    wr__parallel(b->threads, task_lags, lw);
+    lpow = (wr_cplx(*)[2])b->Cr;
+    lpow[0][0] = lpow[0][1] = 1.0;
+    for (i = 1; i <= b->nmax; i++) {
+        lpow[i][0] = lpow[i - 1][0] * b->lam[0][0];
+        lpow[i][1] = lpow[i - 1][1] * b->lam[0][1];
+    }
+    return WR_OK;
+}
+
+/* Fine steps: the grid sums of every row (k >= 1) into the table first. */
+static int fill_rows(build *b, double *table, wr_error *err)
+{
+    fillwork fw;
+    int w;
+    if (!b->interp)
+        return WR_OK;
+    fw.b = b;
+    fw.table = table;
+    fw.status = b->status;
+    memset(b->status, 0, (size_t)b->threads * sizeof *b->status);
+    wr__parallel(b->threads, task_fill, &fw);
+    for (w = 0; w < b->threads; w++)
+        if (b->status[w])
+            return wr__err(err, b->status[w], "out of memory for a %d x %d kernel", b->P, b->M + 1);
+    return WR_OK;
+}
+
+/* The kernel's own fields.  The critical speed only informs the run's
+ * status: a track where it cannot be found (no wave propagates below
+ * 10 kHz) keeps v_cr = 0, "unknown", as a custom table does; the kernel
+ * itself is sound. */
+static void finish(wr_kernel *K, const build *b, const wr_kernel_config *cfg)
+{
+    if (wr_track_critical_speed(b->track, &K->v_cr, NULL, NULL))
+        K->v_cr = 0.0;
+    K->cfg = *cfg;
+    K->cfg.step = b->step;
+    K->cfg.grid = wr__grid_for_memory(&cfg->grid, cfg->memory);
+    K->cfg.phase_spacing = b->interp ? spacing_of(cfg, b->P, b->step) : b->step; /* every row exact */
+    K->P = b->P;
+    K->M = b->M;
+    K->dt = b->dt;
+}
+
+static void free_build(build *b, lagwork *lw)
+{
+    int w;
+    if (b->solvers)
+        for (w = 0; w < b->threads; w++)
+            wr_periodic_destroy(b->solvers[w]);
+    free(b->solvers);
+    free(b->status);
+    free(b->pos);
+    free(b->R);
+    free(b->S);
+    free(b->lam);
+    free(b->Ar);
+    free(b->Ai);
+    free(b->Cr);
+    free(b->Ci);
+    free(b->out);
+    free(b->k0);
+    free(b->Acr);
+    free(b->Aci);
+    free(b->Cer);
+    free(b->Cei);
+    free(b->oute);
+    wr__phases_free(&b->ph);
+    free(lw->tail);
+    free(lw->head);
+}
+
 wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config *cfg, wr_error *err)
 {
     build b;
     lagwork lw;
     wr_kernel *K = NULL;
-    int P = 0, st, i, w, nrow;
+    int P = 0, st;
     double step = 0;
     memset(&b, 0, sizeof b);
     memset(&lw, 0, sizeof lw);
     if ((st = check_config(track, cfg, err, &P, &step)))
         return NULL;
-    b.track = track;
-    b.P = P;
-    b.step = step;
-    b.dt = step / cfg->speed;
-    b.M = (int)ceil(cfg->memory / b.dt);
-    b.nmax = (P - 1 + b.M) / P;
-    b.ncol = P * (b.nmax + 1);
-    {
-        wr_grid_config grid = wr__grid_for_memory(&cfg->grid, cfg->memory);
-        wr__inversion_init(&b.inv, &track->cfg.rail, &grid);
-    }
-    b.threads = cfg->threads;
-    b.impl = cfg->builtin_product ? WR__PRODUCT_BUILTIN : WR__PRODUCT_AUTO;
-    b.chunk = wr__product_chunk(b.impl);
-    b.interp = interpolates(cfg, P, step);
-    if (b.interp && wr__phases_plan(&b.ph, P, step, spacing_of(cfg, P, step), &track->cfg)) {
+    set_scalars(&b, track, cfg, P, step);
+    if ((st = allocate_interp(&b, cfg)) || !(K = calloc(1, sizeof *K)) ||
+        (st = allocate(&b, &lw, K))) {
         wr__err(err, WR_ENOMEM, "out of memory for a %d x %d kernel", P, b.M + 1);
-        goto fail;
+        st = WR_ENOMEM;
     }
-    nrow = b.interp ? b.ph.nc : P;
-    b.necol = b.interp ? b.ph.ne * (b.nmax + 1) : 0;
-    if (b.interp) {
-        /* the exact-source arrays get one element more: a track without
-         * attachments has no exact sources */
-        b.Acr = malloc((size_t)nrow * 2 * b.chunk * sizeof(double));
-        b.Aci = malloc((size_t)nrow * 2 * b.chunk * sizeof(double));
-        b.Cer = malloc(((size_t)2 * b.chunk * b.necol + 1) * sizeof(double));
-        b.Cei = malloc(((size_t)2 * b.chunk * b.necol + 1) * sizeof(double));
-        b.oute = calloc((size_t)P * b.necol + 1, sizeof(double));
-        if (!b.Acr || !b.Aci || !b.Cer || !b.Cei || !b.oute) {
-            wr__err(err, WR_ENOMEM, "out of memory for a %d x %d kernel", P, b.M + 1);
-            goto fail;
-        }
+    if (!st && !(st = create_solvers(&b, err)) && !(st = frequency_sum(&b, err)) &&
+        !(st = zero_plus(&b, &lw, err)) && !(st = fill_rows(&b, K->table, err))) {
+        lw.table = K->table;
+        wr__parallel(b.threads, task_assemble, &lw);
+        finish(K, &b, cfg);
+        wr__err(err, WR_OK, "%s", "");
     }
-    K = calloc(1, sizeof *K);
-    b.pos = malloc((size_t)P * sizeof *b.pos);
-    b.R = malloc((size_t)b.chunk * P * sizeof *b.R);
-    b.S = malloc((size_t)b.chunk * P * sizeof *b.S);
-    b.lam = malloc((size_t)b.chunk * sizeof *b.lam);
-    b.Ar = malloc((size_t)P * 2 * b.chunk * sizeof(double));
-    b.Ai = malloc((size_t)P * 2 * b.chunk * sizeof(double));
-    b.Cr = malloc((size_t)2 * b.chunk * b.ncol * sizeof(double));
-    b.Ci = malloc((size_t)2 * b.chunk * b.ncol * sizeof(double));
-    b.out = calloc((size_t)nrow * b.ncol, sizeof(double));
-    b.k0 = calloc((size_t)P, sizeof(double));
-    b.solvers = calloc((size_t)b.threads, sizeof *b.solvers);
-    b.status = calloc((size_t)b.threads, sizeof *b.status);
-    lw.tail = calloc((size_t)b.M + 1, sizeof(double));
-    lw.head = calloc((size_t)b.M + 1, sizeof(double));
-    if (K)
-        K->table = malloc((size_t)P * (b.M + 1) * sizeof(double));
-    if (!K || !K->table || !b.pos || !b.R || !b.S || !b.lam || !b.Ar || !b.Ai || !b.Cr || !b.Ci ||
-        !b.out || !b.k0 || !b.solvers || !b.status || !lw.tail || !lw.head) {
-        wr__err(err, WR_ENOMEM, "out of memory for a %d x %d kernel", P, b.M + 1);
-        goto fail;
+    if (st) {
+        wr_kernel_destroy(K);
+        K = NULL;
     }
-    for (w = 0; w < b.threads; w++)
-        if (!(b.solvers[w] = wr_periodic_create(track, err)))
-            goto fail;
-    for (i = 0; i < P; i++)
-        b.pos[i] = i * step;
-    /* frequency sum, chunk by chunk */
-    for (b.f0 = 0; b.f0 < b.inv.N; b.f0 += (size_t)b.chunk) {
-        b.nf = (b.inv.N - b.f0 < (size_t)b.chunk) ? b.inv.N - b.f0 : (size_t)b.chunk;
-        wr__parallel(b.threads, task_waves, &b);
-        for (w = 0; w < b.threads; w++)
-            if (b.status[w]) {
-                wr__err(err, b.status[w], "%s", wr_periodic_errmsg(b.solvers[w]));
-                goto fail;
-            }
-        wr__parallel(b.threads, task_factors, &b);
-        product_chunk(&b);
-    }
-    /* omega -> 0+: Im G for the head correction, via the same separable form */
-    b.f0 = 0;
-    b.nf = 1;
-    {
-        wr_periodic *p = b.solvers[0];
-        if ((st = wr__periodic_bloch_at(p, WR__OMEGA_0PLUS, (size_t)P, b.pos, b.R, b.S, b.lam[0]))) {
-            wr__err(err, st, "%s", wr_periodic_errmsg(p));
-            goto fail;
-        }
-    }
-    lw.b = &b;
-    wr__parallel(b.threads, task_lags, &lw);
-    {
-        /* lambda^n at omega -> 0+ for the head's Im G; reuse Cr as storage */
-        wr_cplx (*lpow)[2] = (wr_cplx (*)[2])b.Cr;
-        lpow[0][0] = lpow[0][1] = 1.0;
-        for (i = 1; i <= b.nmax; i++) {
-            lpow[i][0] = lpow[i - 1][0] * b.lam[0][0];
-            lpow[i][1] = lpow[i - 1][1] * b.lam[0][1];
-        }
-    }
-    if (b.interp) {
-        /* the grid sums of every row (k >= 1) into the table first */
-        fillwork fw;
-        fw.b = &b;
-        fw.table = K->table;
-        fw.status = b.status;
-        memset(b.status, 0, (size_t)b.threads * sizeof *b.status);
-        wr__parallel(b.threads, task_fill, &fw);
-        for (w = 0; w < b.threads; w++)
-            if (b.status[w]) {
-                wr__err(err, b.status[w], "out of memory for a %d x %d kernel", P, b.M + 1);
-                goto fail;
-            }
-    }
-    lw.table = K->table;
-    wr__parallel(b.threads, task_assemble, &lw);
-    /* The critical speed only informs the run's status: a track where it
-     * cannot be found (no wave propagates below 10 kHz) keeps v_cr = 0,
-     * "unknown", as a custom table does; the kernel itself is sound. */
-    if (wr_track_critical_speed(track, &K->v_cr, NULL, NULL))
-        K->v_cr = 0.0;
-    K->cfg = *cfg;
-    K->cfg.step = step;
-    K->cfg.grid = wr__grid_for_memory(&cfg->grid, cfg->memory);
-    K->cfg.phase_spacing = b.interp ? spacing_of(cfg, P, step) : step; /* step: every row exact */
-    K->P = P;
-    K->M = b.M;
-    K->dt = b.dt;
-    wr__err(err, WR_OK, "%s", "");
-    goto done;
-fail:
-    wr_kernel_destroy(K);
-    K = NULL;
-done:
-    if (b.solvers)
-        for (w = 0; w < b.threads; w++)
-            wr_periodic_destroy(b.solvers[w]);
-    free(b.solvers);
-    free(b.status);
-    free(b.pos);
-    free(b.R);
-    free(b.S);
-    free(b.lam);
-    free(b.Ar);
-    free(b.Ai);
-    free(b.Cr);
-    free(b.Ci);
-    free(b.out);
-    free(b.k0);
-    free(b.Acr);
-    free(b.Aci);
-    free(b.Cer);
-    free(b.Cei);
-    free(b.oute);
-    wr__phases_free(&b.ph);
-    free(lw.tail);
-    free(lw.head);
+    free_build(&b, &lw);
     return K;
 }
 

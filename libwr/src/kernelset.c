@@ -666,6 +666,215 @@ static int set_pair(wr_kernel_set *s, int i, int j, const double *T, int Tlags, 
     return WR_OK;
 }
 
+/* ------------------------------------------------------------ create steps */
+
+static int check_set_config(wr_kernel_set_config *sc, const wr_kernel_set_config *set_cfg,
+                            int wheels, const double *offsets, wr_error *err)
+{
+    if (set_cfg)
+        *sc = *set_cfg;
+    else
+        wr_kernel_set_config_init(sc);
+    if (sc->causal != 0 && sc->causal != 1)
+        return wr__err(err, WR_EINVAL, "causal = %d: must be 0 or 1", sc->causal);
+    if (!wr__finite(sc->tolerance) || sc->tolerance < 0 || sc->tolerance > 1e-2)
+        return wr__err(err, WR_EINVAL, "tolerance = %g: must be in [0, 1e-2]", sc->tolerance);
+    if (wheels < 1 || wheels > 256 || !offsets) {
+        check_offsets(wheels, offsets, 1.0, NULL, err);
+        return WR_EINVAL;
+    }
+    return WR_OK;
+}
+
+/* The single-wheel kernel; bad offsets are refused before the expensive
+ * build when the step is known (not adjusted), after it otherwise. */
+static int base_kernel(wr_kernel_set *s, const wr_track *track, const wr_kernel_config *kernel_cfg,
+                       const double *offsets, wr_kernel_config *kc, wr_error *err)
+{
+    if (kernel_cfg && !kernel_cfg->adjust_step && wr__finite(kernel_cfg->step) &&
+        kernel_cfg->step > 0 && check_offsets(s->N, offsets, kernel_cfg->step, s->A, err))
+        return WR_EINVAL;
+    if (!(s->base = wr_kernel_create(track, kernel_cfg, err)))
+        return err ? err->status : WR_EINVAL;
+    wr_kernel_size(s->base, &s->P, &s->M, &s->dt, &s->step);
+    s->M -= 1;
+    wr_kernel_get_config(s->base, kc);
+    return check_offsets(s->N, offsets, s->step, s->A, err);
+}
+
+static double table_peak(const double *T, size_t n)
+{
+    double peak = 0;
+    size_t i;
+    for (i = 0; i < n; i++)
+        peak = fmax(peak, fabs(T[i]));
+    return peak;
+}
+
+/* Every wheel's self table from one [P][M + 1] table. */
+static int self_tables(wr_kernel_set *s, const double *T, wr_error *err)
+{
+    int i, st;
+    for (i = 0; i < s->N; i++)
+        if ((st = set_pair(s, i, i, T, s->M + 1, 0, s->M + 1, err)))
+            return st;
+    return WR_OK;
+}
+
+/* The distinct offset differences (causal: the self tables, D = 0, first). */
+static int offset_differences(const wr_kernel_set *s, int causal, long *Dlist)
+{
+    int nD = 0, i, j, d;
+    if (causal)
+        Dlist[nD++] = 0;
+    for (i = 0; i < s->N; i++)
+        for (j = 0; j < s->N; j++) {
+            long D = s->A[i] - s->A[j];
+            if (i == j)
+                continue;
+            for (d = 0; d < nD && Dlist[d] != D; d++)
+                ;
+            if (d == nD)
+                Dlist[nD++] = D;
+        }
+    return nD;
+}
+
+/* The cross build's scalars and arrays for nD offset differences. */
+static int xbuild_setup(xbuild *b, const wr_kernel_set *s, const wr_track *track,
+                        const wr_kernel_config *kc, int causal, const long *Dlist, int nD)
+{
+    size_t rowb;
+    int d, i;
+    b->track = track;
+    b->P = s->P;
+    b->M = s->M;
+    b->dt = s->dt;
+    b->step = s->step;
+    b->threads = kc->threads;
+    b->impl = kc->builtin_product ? WR__PRODUCT_BUILTIN : WR__PRODUCT_AUTO;
+    b->chunk = wr__product_chunk(b->impl);
+    b->nw = causal ? 4 : 2;
+    /* -1: g(t) - g(-t), which keeps Im G (passive).  (+1, g(t) + g(-t),
+     * would keep Re G and the statics, but is not passive: tried, the
+     * soft-pad bogie then diverges faster than with the truncated tables) */
+    b->mirror = -1.0;
+    wr__inversion_init(&b->inv, &track->cfg.rail, &kc->grid);
+    b->pos = malloc((size_t)s->P * sizeof *b->pos);
+    b->R = malloc(b->inv.N * s->P * sizeof *b->R);
+    b->S = malloc(b->inv.N * s->P * sizeof *b->S);
+    b->lam = malloc(b->inv.N * sizeof *b->lam);
+    b->solvers = calloc((size_t)b->threads, sizeof *b->solvers);
+    b->status = calloc((size_t)b->threads, sizeof *b->status);
+    b->dl = calloc((size_t)nD, sizeof *b->dl);
+    b->nd = nD;
+    rowb = (size_t)s->P * 4 * b->chunk * sizeof(double);
+    b->A0r = malloc(rowb);
+    b->A0i = malloc(rowb);
+    b->B0r = malloc(rowb);
+    b->B0i = malloc(rowb);
+    b->Ar = malloc(rowb);
+    b->Ai = malloc(rowb);
+    b->Br = malloc(rowb);
+    b->Bi = malloc(rowb);
+    if (!b->pos || !b->R || !b->S || !b->lam || !b->solvers || !b->status || !b->dl || !b->A0r ||
+        !b->A0i || !b->B0r || !b->B0i || !b->Ar || !b->Ai || !b->Br || !b->Bi)
+        return WR_ENOMEM;
+    for (d = 0; d < nD; d++)
+        xdiff_geometry(b->dl + d, Dlist[d], s->P, s->M);
+    for (i = 0; i < s->P; i++)
+        b->pos[i] = i * s->step;
+    return WR_OK;
+}
+
+/* The Bloch waves of every frequency, on the build's threads. */
+static int xbuild_waves(xbuild *b, wr_error *err)
+{
+    int w;
+    for (w = 0; w < b->threads; w++)
+        if (!(b->solvers[w] = wr_periodic_create(b->track, err)))
+            return err ? err->status : WR_ENOMEM;
+    wr__parallel(b->threads, task_waves_all, b);
+    for (w = 0; w < b->threads; w++)
+        if (b->status[w])
+            return wr__err(err, b->status[w], "%s", wr_periodic_errmsg(b->solvers[w]));
+    return WR_OK;
+}
+
+/* The contiguous lag range [*first, *last] of T's entries above cut (NaN
+ * kept, and refused by the caller); *last = -1 for none. */
+static void lag_range(const wr_kernel_set *s, const double *T, double cut, int *first, int *last)
+{
+    int k;
+    long p;
+    *first = 0;
+    *last = -1;
+    for (k = 0; k <= s->M; k++) {
+        double mx = 0;
+        for (p = 0; p < s->P; p++)
+            mx = fmax(mx, fabs(T[(size_t)p * (s->M + 1) + k]));
+        if (!(mx <= cut)) {
+            if (*last < 0)
+                *first = k;
+            *last = k;
+        }
+    }
+}
+
+/* The cross tables of offset difference D from its table T. */
+static int cross_pairs(wr_kernel_set *s, long D, const double *T, double cut, wr_error *err)
+{
+    int first, last, i, j, st;
+    size_t n;
+    lag_range(s, T, cut, &first, &last);
+    for (n = 0; n < (size_t)s->P * (s->M + 1); n++)
+        if (!wr__finite(T[n]))
+            return wr__err(err, WR_EINTERNAL, "cross table for offset difference %g m: entry %zu "
+                           "is not finite", (double)D * s->step, n);
+    for (i = 0; i < s->N; i++)
+        for (j = 0; j < s->N; j++)
+            if (i != j && s->A[i] - s->A[j] == D &&
+                (st = set_pair(s, i, j, T, s->M + 1, last < 0 ? 0 : first,
+                               last < 0 ? 0 : last - first + 1, err)))
+                return st;
+    return WR_OK;
+}
+
+/* The cross (and causal self) tables: one frequency pass for every D, one
+ * product per D.  Rows of far D's frequency sums that move no entry by
+ * more than 1e-3 of the lag cut's threshold are left out (xprune). */
+static int build_tables(wr_kernel_set *s, xbuild *b, const wr_kernel_set_config *sc,
+                        const long *Dlist, int nD, double peak, wr_error *err)
+{
+    size_t nt = (size_t)s->P * (s->M + 1);
+    double *T = malloc(nt * sizeof *T), *head = malloc((size_t)(s->M + 1) * sizeof *head),
+           *headtail = malloc((size_t)(s->M + 1) * sizeof *headtail);
+    int d, st = (T && head && headtail) ? WR_OK : WR_ENOMEM;
+    if (st)
+        wr__err(err, st, "out of memory for a %d-wheel kernel set", s->N);
+    if (!st && !(st = xbuild_waves(b, err))) {
+        /* the head's time weights (functions of k only) */
+        wr__inversion_lag_corrections(&b->inv, s->dt, s->step, 0, s->M + 1, headtail, head);
+        if (xprune(b, 1e-3 * sc->tolerance * table_peak(wr_kernel_table(s->base), nt)))
+            st = wr__err(err, WR_ENOMEM, "out of memory for a %d-wheel kernel set", s->N);
+    }
+    if (!st)
+        st = xgrid_sums(b, err);
+    for (d = 0; !st && d < nD; d++) {
+        if ((st = build_cross(b, b->dl + d, head, T, err)))
+            break;
+        if (Dlist[d] == 0) { /* causal self tables: all lags, and the peak for the cut */
+            peak = fmax(peak, table_peak(T, nt));
+            st = self_tables(s, T, err);
+        } else
+            st = cross_pairs(s, Dlist[d], T, sc->tolerance * peak, err);
+    }
+    free(T);
+    free(head);
+    free(headtail);
+    return st;
+}
+
 wr_kernel_set *wr_kernel_set_create(const wr_track *track, const wr_kernel_config *kernel_cfg,
                                     int wheels, const double *offsets,
                                     const wr_kernel_set_config *set_cfg, wr_error *err)
@@ -675,170 +884,26 @@ wr_kernel_set *wr_kernel_set_create(const wr_track *track, const wr_kernel_confi
     wr_kernel_config kc;
     xbuild b;
     long *Dlist = NULL;
-    double *T = NULL, *head = NULL, *headtail = NULL, peak = 0;
-    int nD = 0, i, j, d, w, st;
-    size_t n;
+    double peak = 0;
+    int nD = 0, st;
     memset(&b, 0, sizeof b);
-    if (set_cfg)
-        sc = *set_cfg;
-    else
-        wr_kernel_set_config_init(&sc);
-    if (sc.causal != 0 && sc.causal != 1) {
-        wr__err(err, WR_EINVAL, "causal = %d: must be 0 or 1", sc.causal);
+    if (check_set_config(&sc, set_cfg, wheels, offsets, err) ||
+        !(s = set_alloc(wheels, offsets, err)))
         return NULL;
-    }
-    if (!wr__finite(sc.tolerance) || sc.tolerance < 0 || sc.tolerance > 1e-2) {
-        wr__err(err, WR_EINVAL, "tolerance = %g: must be in [0, 1e-2]", sc.tolerance);
-        return NULL;
-    }
-    if (wheels < 1 || wheels > 256 || !offsets) {
-        check_offsets(wheels, offsets, 1.0, NULL, err);
-        return NULL;
-    }
-    if (!(s = set_alloc(wheels, offsets, err)))
-        return NULL;
-    /* bad offsets are refused before the expensive build when the step is
-     * known (not adjusted); after it otherwise */
-    if (kernel_cfg && !kernel_cfg->adjust_step && wr__finite(kernel_cfg->step) &&
-        kernel_cfg->step > 0 && check_offsets(wheels, offsets, kernel_cfg->step, s->A, err))
-        goto fail;
-    if (!(s->base = wr_kernel_create(track, kernel_cfg, err)))
-        goto fail;
-    wr_kernel_size(s->base, &s->P, &s->M, &s->dt, &s->step);
-    s->M -= 1;
-    wr_kernel_get_config(s->base, &kc);
-    if (check_offsets(wheels, offsets, s->step, s->A, err))
+    if ((st = base_kernel(s, track, kernel_cfg, offsets, &kc, err)))
         goto fail;
     if (!sc.causal) {
-        const double *K = wr_kernel_table(s->base);
-        for (n = 0; n < (size_t)s->P * (s->M + 1); n++)
-            peak = fmax(peak, fabs(K[n]));
-        for (i = 0; i < wheels; i++)
-            if ((st = set_pair(s, i, i, K, s->M + 1, 0, s->M + 1, err)))
-                goto fail;
-    }
-    /* distinct offset differences; causal: the self tables (D = 0) first */
-    Dlist = malloc(((size_t)wheels * wheels + 1) * sizeof *Dlist);
-    if (!Dlist)
-        goto nomem;
-    if (sc.causal)
-        Dlist[nD++] = 0;
-    for (i = 0; i < wheels; i++)
-        for (j = 0; j < wheels; j++) {
-            long D = s->A[i] - s->A[j];
-            if (i == j)
-                continue;
-            for (d = 0; d < nD && Dlist[d] != D; d++)
-                ;
-            if (d == nD)
-                Dlist[nD++] = D;
-        }
-    if (nD == 0)
-        goto ok;
-    b.track = track;
-    b.P = s->P;
-    b.M = s->M;
-    b.dt = s->dt;
-    b.step = s->step;
-    b.threads = kc.threads;
-    b.impl = kc.builtin_product ? WR__PRODUCT_BUILTIN : WR__PRODUCT_AUTO;
-    b.chunk = wr__product_chunk(b.impl);
-    b.nw = sc.causal ? 4 : 2;
-    /* -1: g(t) - g(-t), which keeps Im G (passive).  (+1, g(t) + g(-t),
-     * would keep Re G and the statics, but is not passive: tried, the
-     * soft-pad bogie then diverges faster than with the truncated tables) */
-    b.mirror = -1.0;
-    wr__inversion_init(&b.inv, &track->cfg.rail, &kc.grid);
-    b.pos = malloc((size_t)s->P * sizeof *b.pos);
-    b.R = malloc(b.inv.N * s->P * sizeof *b.R);
-    b.S = malloc(b.inv.N * s->P * sizeof *b.S);
-    b.lam = malloc(b.inv.N * sizeof *b.lam);
-    b.solvers = calloc((size_t)b.threads, sizeof *b.solvers);
-    b.status = calloc((size_t)b.threads, sizeof *b.status);
-    b.dl = calloc((size_t)nD, sizeof *b.dl);
-    b.nd = nD;
-    {
-        size_t rowb = (size_t)s->P * 4 * b.chunk * sizeof(double);
-        b.A0r = malloc(rowb);
-        b.A0i = malloc(rowb);
-        b.B0r = malloc(rowb);
-        b.B0i = malloc(rowb);
-        b.Ar = malloc(rowb);
-        b.Ai = malloc(rowb);
-        b.Br = malloc(rowb);
-        b.Bi = malloc(rowb);
-    }
-    T = malloc((size_t)s->P * (s->M + 1) * sizeof *T);
-    head = malloc((size_t)(s->M + 1) * sizeof *head);
-    headtail = malloc((size_t)(s->M + 1) * sizeof *headtail);
-    if (!b.pos || !b.R || !b.S || !b.lam || !b.solvers || !b.status || !b.dl || !b.A0r || !b.A0i ||
-        !b.B0r || !b.B0i || !b.Ar || !b.Ai || !b.Br || !b.Bi || !T || !head || !headtail)
-        goto nomem;
-    for (d = 0; d < nD; d++)
-        xdiff_geometry(b.dl + d, Dlist[d], s->P, s->M);
-    for (i = 0; i < s->P; i++)
-        b.pos[i] = i * s->step;
-    for (w = 0; w < b.threads; w++)
-        if (!(b.solvers[w] = wr_periodic_create(track, err)))
+        peak = table_peak(wr_kernel_table(s->base), (size_t)s->P * (s->M + 1));
+        if ((st = self_tables(s, wr_kernel_table(s->base), err)))
             goto fail;
-    wr__parallel(b.threads, task_waves_all, &b);
-    for (w = 0; w < b.threads; w++)
-        if (b.status[w]) {
-            wr__err(err, b.status[w], "%s", wr_periodic_errmsg(b.solvers[w]));
-            goto fail;
-        }
-    /* the head's time weights (functions of k only) */
-    wr__inversion_lag_corrections(&b.inv, s->dt, s->step, 0, s->M + 1, headtail, head);
-    {
-        /* rows of far D's frequency sums that move no entry by more than
-         * 1e-3 of the lag cut's threshold are left out (xprune) */
-        const double *K = wr_kernel_table(s->base);
-        double bpeak = 0;
-        for (n = 0; n < (size_t)s->P * (s->M + 1); n++)
-            bpeak = fmax(bpeak, fabs(K[n]));
-        if (xprune(&b, 1e-3 * sc.tolerance * bpeak))
-            goto nomem;
     }
-    if ((st = xgrid_sums(&b, err)))
+    if (!(Dlist = malloc(((size_t)wheels * wheels + 1) * sizeof *Dlist)))
+        goto nomem;
+    nD = offset_differences(s, sc.causal, Dlist);
+    if (nD > 0 && xbuild_setup(&b, s, track, &kc, sc.causal, Dlist, nD))
+        goto nomem;
+    if (nD > 0 && (st = build_tables(s, &b, &sc, Dlist, nD, peak, err)))
         goto fail;
-    for (d = 0; d < nD; d++) {
-        int first = 0, last = -1, k;
-        long p, D = Dlist[d];
-        if ((st = build_cross(&b, b.dl + d, head, T, err)))
-            goto fail;
-        if (D == 0) { /* causal self tables: all lags, and the peak for the cut */
-            for (n = 0; n < (size_t)s->P * (s->M + 1); n++)
-                peak = fmax(peak, fabs(T[n]));
-            for (i = 0; i < wheels; i++)
-                if ((st = set_pair(s, i, i, T, s->M + 1, 0, s->M + 1, err)))
-                    goto fail;
-            continue;
-        }
-        /* the pair's lag range: entries above tolerance * peak */
-        for (k = 0; k <= s->M; k++) {
-            double mx = 0;
-            for (p = 0; p < s->P; p++)
-                mx = fmax(mx, fabs(T[(size_t)p * (s->M + 1) + k]));
-            if (!(mx <= sc.tolerance * peak)) { /* NaN is kept, and refused below */
-                if (last < 0)
-                    first = k;
-                last = k;
-            }
-        }
-        for (n = 0; n < (size_t)s->P * (s->M + 1); n++)
-            if (!wr__finite(T[n])) {
-                wr__err(err, WR_EINTERNAL, "cross table for offset difference %g m: entry %zu "
-                        "is not finite", (double)D * s->step, n);
-                goto fail;
-            }
-        for (i = 0; i < wheels; i++)
-            for (j = 0; j < wheels; j++)
-                if (i != j && s->A[i] - s->A[j] == D &&
-                    (st = set_pair(s, i, j, T, s->M + 1, last < 0 ? 0 : first,
-                                   last < 0 ? 0 : last - first + 1, err)))
-                    goto fail;
-    }
-ok:
     wr__err(err, WR_OK, "%s", "");
     goto done;
 nomem:
@@ -848,9 +913,6 @@ fail:
     s = NULL;
 done:
     xbuild_free(&b);
-    free(T);
-    free(head);
-    free(headtail);
     free(Dlist);
     return s;
 }
