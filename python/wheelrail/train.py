@@ -180,6 +180,21 @@ def _vehicle_config(vehicle: Vehicle):
     return cfg, keep + [wd]
 
 
+def _create(set_handle, vehicle: Vehicle, vcfg, tcfg, dt, err):
+    """The stepper on the linear vehicle, or on the bump-stop vehicle when
+    the vehicle has bump stops (wr_vehicle_bumpstop_model)."""
+    if not vehicle.bump_stops:
+        return lib.wr_train_create(set_handle, vcfg, tcfg, err)
+    stops = ffi.new("wr_bump_stop[]", len(vehicle.bump_stops))
+    for i, b in enumerate(vehicle.bump_stops):
+        stops[i].dof_a, stops[i].dof_b, stops[i].gap, stops[i].stiffness = b
+    model = ffi.new("wr_vehicle_model *")
+    st = lib.wr_vehicle_bumpstop_model(vcfg, len(vehicle.bump_stops), stops, dt, model, err)
+    if st:
+        check_error(st, err)
+    return lib.wr_train_create_model(set_handle, model, tcfg, err)
+
+
 def _train_config(vehicle: Vehicle, start: str):
     h = ffi.new("double[]", list(vehicle.hertz))
     cfg = ffi.new("wr_train_config *")
@@ -377,7 +392,7 @@ def simulate(track, vehicle: Vehicle, speed: float = defaults.KERNEL["speed"], r
     tcfg, keep_t = _train_config(vehicle, start)
     err = new_error()
     with kernel_set._native.use() as s:
-        h = lib.wr_train_create(s, vcfg, tcfg, err)
+        h = _create(s, vehicle, vcfg, tcfg, kernel_set.dt, err)
     if h == ffi.NULL:
         check_error(err.status or lib.WR_EINVAL, err)
     train = _Train(h)

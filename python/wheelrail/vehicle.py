@@ -109,6 +109,53 @@ def _definite(a, scale, name, strict, dofs):
                     f"{', '.join(repr(d) for d in main)}")
 
 
+class BumpStop(tuple):
+    """A bump stop: a one-sided spring of `stiffness` (N/m) between dofs a
+    and b (indices; b = -1 for the ground) acting when x_a - x_b exceeds
+    `gap` (m, from the unloaded vehicle); wr_train.h, "Vehicle interface"."""
+
+    def __new__(cls, dof_a, dof_b, gap, stiffness):
+        return super().__new__(cls, (dof_a, dof_b, gap, stiffness))
+
+    dof_a = property(lambda self: self[0])
+    dof_b = property(lambda self: self[1])
+    gap = property(lambda self: self[2])
+    stiffness = property(lambda self: self[3])
+
+
+def _bump_stops(stops, dofs):
+    if isinstance(stops, str) or not hasattr(stops, "__len__"):
+        raise _fail(f"bump_stops = {checks.shown(stops)}: expected a list of "
+                    "(dof_a, dof_b, gap, stiffness)")
+    limit = lib.WR_BUMP_STOPS_MAX
+    if len(stops) > limit:
+        raise _fail(f"bump_stops: {len(stops)} stops, at most {limit}")
+    n, out = len(dofs), []
+
+    def dof(d, name, ground):
+        if ground and d is None:
+            return -1
+        if isinstance(d, str):
+            if d not in dofs:
+                raise _fail(f"{name} = {d!r}: not a dof (dofs: {', '.join(map(repr, dofs))})")
+            return dofs.index(d)
+        return checks.integer(d, name, minimum=-1 if ground else 0, maximum=n - 1)
+
+    for i, s in enumerate(stops):
+        if isinstance(s, str) or not hasattr(s, "__len__") or len(s) != 4:
+            raise _fail(f"bump_stops[{i}] = {checks.shown(s)}: expected (dof_a, dof_b, gap, "
+                        "stiffness)")
+        a = dof(s[0], f"bump_stops[{i}].dof_a", False)
+        b = dof(s[1], f"bump_stops[{i}].dof_b", True)
+        if a == b:
+            raise _fail(f"bump_stops[{i}]: dof_a = dof_b = {a}: a stop joins two dofs")
+        out.append(BumpStop(a, b, checks.number(s[2], f"bump_stops[{i}].gap", nonnegative=True,
+                                                unit="m"),
+                            checks.number(s[3], f"bump_stops[{i}].stiffness", positive=True,
+                                          unit="N/m")))
+    return tuple(out)
+
+
 class Vehicle:
     """A linear vehicle on one rail (see the module docstring).
 
@@ -118,11 +165,14 @@ class Vehicle:
     unique names; wheel_dofs: for each wheel the index (or name) of its dof;
     offsets: for each wheel its position along the rail (m, distinct);
     hertz: each wheel's Hertz constant C_H (N/m^1.5; one number for all).
+    bump_stops: one-sided springs (BumpStop) the time-domain runs add to
+    the linear vehicle (`with_bump_stops`); the frequency-domain analyses
+    (receptance, static_loads, multiwheel_linear) see the linear vehicle.
     Immutable: the arrays are read-only copies.
     """
 
     def __init__(self, mass, damping, stiffness, force, dofs, wheel_dofs, offsets,
-                 hertz=DEFAULTS["hertz"], name: str | None = None):
+                 hertz=DEFAULTS["hertz"], name: str | None = None, bump_stops=()):
         if isinstance(dofs, str) or not hasattr(dofs, "__len__"):
             raise _fail(f"dofs = {checks.shown(dofs)}: expected a list of names")
         dofs = tuple(dofs)
@@ -177,6 +227,14 @@ class Vehicle:
         self.hertz = tuple(checks.number(c, f"hertz[{i}]", positive=True, unit="N/m^1.5")
                            for i, c in enumerate(h))
         self.name = "vehicle" if name is None else str(name)
+        self.bump_stops = _bump_stops(bump_stops, dofs)
+
+    def with_bump_stops(self, stops) -> "Vehicle":
+        """This vehicle with the bump stops `stops` (BumpStop, or tuples
+        (dof_a, dof_b, gap, stiffness); dofs by index or name, dof_b None for
+        the ground)."""
+        return Vehicle(self.mass, self.damping, self.stiffness, self.force, self.dofs,
+                       self.wheel_dofs, self.offsets, self.hertz, self.name, bump_stops=stops)
 
     # ------------------------------------------------------------ shape
     @property
@@ -213,6 +271,7 @@ class Vehicle:
             return NotImplemented
         return (self.dofs == other.dofs and self.wheel_dofs == other.wheel_dofs
                 and self.offsets == other.offsets and self.hertz == other.hertz
+                and self.bump_stops == other.bump_stops
                 and all(np.array_equal(getattr(self, k), getattr(other, k))
                         for k in ("mass", "damping", "stiffness", "force")))
 

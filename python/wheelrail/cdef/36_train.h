@@ -39,6 +39,7 @@ typedef struct wr_vehicle_model {
 } wr_vehicle_model;
 int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
                             wr_error *err);
+#define WR_BUMP_STOPS_MAX ...
 typedef struct wr_bump_stop {
     int dof_a, dof_b;
     double gap;
