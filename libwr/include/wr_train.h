@@ -72,7 +72,7 @@
  * sums over 16 tables, 36 MB): 0.8 s per 60 000 steps idle (1.4 s before),
  * 0.9-1.2 s busy, against 0.07 s for one wheel.  Each step reads one row
  * of every table and a row comes back only P steps later, so the steps
- * run in cycles of a few visits per phase (train.c, "history sums"): a
+ * run in cycles of a few visits per phase (train_history.c): a
  * row read at a phase's first visit of the cycle also sums, for the later
  * visits, the lags whose forces are already known; a later visit reads
  * only its row's newest lags (2.5x fewer table reads for 3000 lags and 300

@@ -9,7 +9,7 @@
  * and the speed V: a set from tables does not know its track's v_cr. */
 void wr__train_set_info(wr_train *t, double v_cr, double V);
 
-/* For the tests: the history cycle of blk visits per phase (train.c,
+/* For the tests: the history cycle of blk visits per phase (train_history.c,
  * "history sums"; 1: the plain sum), set before the first step.  Returns
  * the previous blk, or -1 with nothing changed (blk outside [1, 16], steps
  * already taken, or no memory). */
