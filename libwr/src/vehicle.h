@@ -85,6 +85,15 @@ int wr__vdisc_nyquist(const wr__vdisc *d, double *W, double *mass);
 int wr__vehicle_linear_model(const wr_vehicle_config *v, double dt, int rigid,
                              wr_vehicle_model *model, wr_error *err);
 
+/* The checks shared by the model constructors: model zeroed, dt, the
+ * configuration (wr__vehicle_check; *rigid as it finds). */
+int wr__vehicle_model_check(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
+                            int *rigid, wr_error *err);
+
+/* The constant forces at the wheel dofs; the committed x, v (either NULL). */
+void wr__vdisc_wheel_force(const wr__vdisc *d, double *f);
+void wr__vstate_get(const wr__vstate *s, int n, double *x, double *v);
+
 /* s->F = f - E s->Q with this discretisation's constant forces. */
 void wr__vdisc_forces(const wr__vdisc *d, wr__vstate *s);
 

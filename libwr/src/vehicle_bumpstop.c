@@ -137,18 +137,13 @@ static int bs_nyquist(void *c, double *W, double *mass)
 static void bs_wheel_force(void *c, double *f)
 {
     bumpstop *b = c;
-    int i;
-    for (i = 0; i < b->N; i++)
-        f[i] = b->d[0]->f[b->d[0]->wd[i]];
+    wr__vdisc_wheel_force(b->d[0], f);
 }
 
 static void bs_state(const void *c, double *x, double *v)
 {
     const bumpstop *b = c;
-    if (x)
-        memcpy(x, b->s->y, sizeof(double) * b->n);
-    if (v)
-        memcpy(v, b->s->y + b->n, sizeof(double) * b->n);
+    wr__vstate_get(b->s, b->n, x, v);
 }
 
 static void bs_destroy(void *c)
@@ -251,14 +246,7 @@ int wr_vehicle_bumpstop_model(const wr_vehicle_config *v, int stops, const wr_bu
 {
     bumpstop *b;
     int rigid = 0, st, N;
-    if (!model)
-        return wr__err(err, WR_EINVAL, "model is NULL");
-    memset(model, 0, sizeof *model);
-    if (!(dt > 0) || !isfinite(dt))
-        return wr__err(err, WR_EINVAL, "dt = %g s: must be positive and finite", dt);
-    if (v && v->wheels < 1)
-        return wr__err(err, WR_EINVAL, "vehicle wheels = %d: must be >= 1", v->wheels);
-    if ((st = wr__vehicle_check(v, v ? v->wheels : 0, &rigid, err)) ||
+    if ((st = wr__vehicle_model_check(v, dt, model, &rigid, err)) ||
         (st = check_stops(v, stops, stop, err)))
         return st;
     N = v->wheels;

@@ -300,6 +300,21 @@ void wr__vdisc_forces(const wr__vdisc *d, wr__vstate *s)
     }
 }
 
+void wr__vdisc_wheel_force(const wr__vdisc *d, double *f)
+{
+    int i;
+    for (i = 0; i < d->N; i++)
+        f[i] = d->f[d->wd[i]];
+}
+
+void wr__vstate_get(const wr__vstate *s, int n, double *x, double *v)
+{
+    if (x)
+        memcpy(x, s->y, sizeof(double) * n);
+    if (v)
+        memcpy(v, s->y + n, sizeof(double) * n);
+}
+
 int wr__vdisc_statics(const wr__vdisc *d, const double *z, const double *Q, double *res, double *J)
 {
     int N = d->N, i, j;
@@ -401,18 +416,13 @@ static int lin_nyquist(void *c, double *W, double *mass)
 static void lin_wheel_force(void *c, double *f)
 {
     linear *l = c;
-    int i;
-    for (i = 0; i < l->d->N; i++)
-        f[i] = l->d->f[l->d->wd[i]];
+    wr__vdisc_wheel_force(l->d, f);
 }
 
 static void lin_state(const void *c, double *x, double *v)
 {
     const linear *l = c;
-    if (x)
-        memcpy(x, l->s->y, sizeof(double) * l->d->n);
-    if (v)
-        memcpy(v, l->s->y + l->d->n, sizeof(double) * l->d->n);
+    wr__vstate_get(l->s, l->d->n, x, v);
 }
 
 static void lin_destroy(void *c)
@@ -452,10 +462,9 @@ int wr__vehicle_linear_model(const wr_vehicle_config *v, double dt, int rigid,
     return WR_OK;
 }
 
-int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
-                            wr_error *err)
+int wr__vehicle_model_check(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
+                            int *rigid, wr_error *err)
 {
-    int rigid = 0, st;
     if (!model)
         return wr__err(err, WR_EINVAL, "model is NULL");
     memset(model, 0, sizeof *model);
@@ -463,7 +472,14 @@ int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_mo
         return wr__err(err, WR_EINVAL, "dt = %g s: must be positive and finite", dt);
     if (v && v->wheels < 1)
         return wr__err(err, WR_EINVAL, "vehicle wheels = %d: must be >= 1", v->wheels);
-    if ((st = wr__vehicle_check(v, v ? v->wheels : 0, &rigid, err)) ||
+    return wr__vehicle_check(v, v ? v->wheels : 0, rigid, err);
+}
+
+int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
+                            wr_error *err)
+{
+    int rigid = 0, st;
+    if ((st = wr__vehicle_model_check(v, dt, model, &rigid, err)) ||
         (st = wr__vehicle_linear_model(v, dt, rigid, model, err)))
         return st;
     return wr__err(err, WR_OK, "%s", "");
