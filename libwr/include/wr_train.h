@@ -72,7 +72,7 @@
  * sums over 16 tables, 36 MB): 0.8 s per 60 000 steps idle (1.4 s before),
  * 0.9-1.2 s busy, against 0.07 s for one wheel.  Each step reads one row
  * of every table and a row comes back only P steps later, so the steps
- * run in cycles of a few visits per phase (train.c, "history sums"): a
+ * run in cycles of a few visits per phase (train_history.c): a
  * row read at a phase's first visit of the cycle also sums, for the later
  * visits, the lags whose forces are already known; a later visit reads
  * only its row's newest lags (2.5x fewer table reads for 3000 lags and 300
@@ -105,7 +105,8 @@
  * soft pads; single-wheel runs stay on the truncated model.
  *
  * Vehicle.  n degrees of freedom x (m or rad), symmetric mass M (positive
- * definite), damping C and stiffness K (symmetric, NULL for zero), constant
+ * definite), damping C and stiffness K (symmetric positive semi-definite:
+ * no negative spring or dashpot; NULL for zero), constant
  * forces f (gravity and preloads, N, downward positive) and wheel_dof[i],
  * the dof that is wheel i's vertical displacement:
  *     M x'' + C x' + K x = f - sum_i e_{wheel_dof(i)} Q_i.
@@ -257,6 +258,114 @@ typedef struct wr_vehicle_config {
 } wr_vehicle_config;
 
 /* ------------------------------------------------------------------ */
+/* Vehicle interface                                                    */
+/* ------------------------------------------------------------------ */
+
+/* The stepper talks to the vehicle only through these operations on an
+ * opaque content (in the manner of SUNDIALS' vectors: a table of function
+ * pointers and a content pointer).  The linear vehicle above is one
+ * implementation (wr_vehicle_linear_model), the bump-stop vehicle below a
+ * second; a user may supply a third.  N wheels, n dofs; z are the wheel
+ * displacements (m, downward), Q the contact forces on the wheels (N,
+ * upward on the wheel, downward on the rail), both [N].
+ *
+ * A step is predict, then correct, then commit; a step the stepper refuses
+ * stops after predict or correct, and the vehicle must then be as before
+ * the step (predict and correct only stage: nothing is kept until commit).
+ * Over the step the contact forces are linear in time; the vehicle's wheel
+ * displacements at the step's end must be z = zhat - H Q_n exactly for the
+ * zhat and H that predict returned (a non-linear vehicle linearises, or
+ * chooses its regime, at the start of the step).  Return 0 for success;
+ * start and correct return 1 + the first dof whose staged state is not
+ * finite; statics and nyquist a negative status. */
+/* Stage the initial state: the wheels at z, the other dofs in static
+ * equilibrium with them (static_start = 1) or at 0 (0: a rest start),
+ * velocities zero, the step's contact forces Q. */
+typedef int (*wr_vehicle_start_fn)(void *content, int static_start, const double *z,
+                                   const double *Q);
+/* This step's wheel displacements zhat with zero contact forces at its
+ * end, and the instantaneous compliance H [N][N] (m/N, symmetric).  Also
+ * called once before start, to check H against the rail's compliance. */
+typedef int (*wr_vehicle_predict_fn)(void *content, double *zhat, double *H);
+/* Stage the step's end for its contact forces Q; the wheels into z. */
+typedef int (*wr_vehicle_correct_fn)(void *content, const double *Q, double *z);
+/* Keep the staged state. */
+typedef void (*wr_vehicle_commit_fn)(void *content);
+/* Statics: with the wheels held at z and loaded by Q (the other dofs in
+ * equilibrium), the wheels' out-of-balance force res = Q - Q_v(z) (N)
+ * and J = d res / d z [N][N] (N/m).  WR_EINVAL if the vehicle has no
+ * static equilibrium (a dof not held by springs). */
+typedef int (*wr_vehicle_statics_fn)(void *content, const double *z, const double *Q,
+                                     double *res, double *J);
+/* Step limit: the discrete vehicle's response at the Nyquist frequency,
+ * z = -W Q [N][N] (m/N; -dt^2 / (12 m) for a rigid wheel of mass m), and
+ * mass[i] = m when wheel i is such a lone rigid mass, else 0. */
+typedef int (*wr_vehicle_nyquist_fn)(void *content, double *W, double *mass);
+/* The constant forces at the wheel dofs (N): a rest start's loads for
+ * the step limit when the vehicle has no statics. */
+typedef void (*wr_vehicle_wheel_force_fn)(void *content, double *f);
+/* The committed state: x [n], v [n] (either may be NULL). */
+typedef void (*wr_vehicle_state_fn)(const void *content, double *x, double *v);
+/* Free the content (NULL: the caller keeps it). */
+typedef void (*wr_vehicle_destroy_fn)(void *content);
+
+typedef struct wr_vehicle_ops {
+    wr_vehicle_start_fn start;
+    wr_vehicle_predict_fn predict;
+    wr_vehicle_correct_fn correct;
+    wr_vehicle_commit_fn commit;
+    wr_vehicle_statics_fn statics;
+    wr_vehicle_nyquist_fn nyquist;
+    wr_vehicle_wheel_force_fn wheel_force;
+    wr_vehicle_state_fn state;
+    wr_vehicle_destroy_fn destroy;
+} wr_vehicle_ops;
+
+typedef struct wr_vehicle_model {
+    const wr_vehicle_ops *ops;
+    void *content; /* passed to every operation; one stepper at a time */
+    int dofs, wheels;
+    double dt;     /* the step it was discretised for (s): the set's */
+} wr_vehicle_model;
+
+/** The linear vehicle (wr_vehicle_config) as a model at step dt (s): the
+ *  content owned by the model (destroy set).  Checks as wr_train_create.
+ *  @return WR_OK or an error (model zeroed). */
+WR_API int wr_vehicle_linear_model(const wr_vehicle_config *v, double dt, wr_vehicle_model *model,
+                                   wr_error *err);
+
+/* A bump stop: a one-sided spring between dofs a and b (b = -1: the
+ * ground) that acts when the relative displacement d = x_a - x_b (m,
+ * measured from the unloaded vehicle, x = 0) exceeds gap (>= 0):
+ * a force stiffness (d - gap) pushing a back and b forward.  Between
+ * steps the stop is open or closed by the state at the step's start. */
+typedef struct wr_bump_stop {
+    int dof_a, dof_b;
+    double gap;       /* m, >= 0 */
+    double stiffness; /* N/m, > 0 */
+} wr_bump_stop;
+
+#define WR_BUMP_STOPS_MAX 4
+
+/** The linear vehicle v with `stops` (1..WR_BUMP_STOPS_MAX) bump stops, at
+ *  step dt: one exact discretisation per regime (2^stops, each as the
+ *  linear vehicle's with the closed stops' springs added), the regime of a
+ *  step chosen by the state at its start (an error of first order in dt at
+ *  the steps where a stop opens or closes).  Never closed: the linear
+ *  vehicle bit for bit; always closed with gap 0: the linear vehicle with
+ *  the stops' springs, bit for bit.  Statics: the regime consistent with
+ *  the static state.  Step limit: for each wheel the worst regime's
+ *  Nyquist response.  @return WR_OK or an error naming the stop. */
+WR_API int wr_vehicle_bumpstop_model(const wr_vehicle_config *v, int stops,
+                                     const wr_bump_stop *stop, double dt,
+                                     wr_vehicle_model *model, wr_error *err);
+
+/** Free a model's content (its destroy operation) and zero it; NULL and a
+ *  zeroed model are no-ops.  A model given to wr_train_create_model belongs
+ *  to the stepper. */
+WR_API void wr_vehicle_model_free(wr_vehicle_model *model);
+
+/* ------------------------------------------------------------------ */
 /* N-wheel contact stepper                                             */
 /* ------------------------------------------------------------------ */
 
@@ -275,12 +384,21 @@ WR_API int wr_train_dt_limit(const wr_kernel_set *set, const wr_vehicle_config *
 
 /** Create a stepper (copies the tables it uses and the vehicle's
  *  discretisation).  Refuses bad matrices (non-symmetric beyond 1e-12
- *  relative, mass not positive definite, NaN), wheel dofs out of range or
+ *  relative, mass not positive definite, damping or stiffness with a
+ *  negative eigenvalue below -1e-10 of the largest |eigenvalue|: the
+ *  message names the matrix and the eigenvalue, NaN), wheel dofs out of range or
  *  repeated, a dt above wr_train_dt_limit, and a static start whose
  *  non-wheel dofs are not held by springs.
  *  @return the stepper or NULL with *err filled. */
 WR_API wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *vehicle,
                                  const wr_train_config *cfg, wr_error *err);
+/** A stepper on a vehicle model (see "Vehicle interface"): model->dt must
+ *  be the set's dt, model->wheels its wheels.  The stepper takes the model
+ *  (its content is destroyed with the stepper, or at once on failure, by
+ *  ops->destroy when set) and zeroes *model.  Refusals as wr_train_create.
+ *  @return the stepper or NULL with *err filled. */
+WR_API wr_train *wr_train_create_model(const wr_kernel_set *set, wr_vehicle_model *model,
+                                       const wr_train_config *cfg, wr_error *err);
 WR_API void wr_train_destroy(wr_train *t);
 WR_API const char *wr_train_errmsg(const wr_train *t);
 WR_API int wr_train_wheels(const wr_train *t);
@@ -293,8 +411,9 @@ WR_API int wr_train_static_loads(const wr_train *t, double *loads);
  *  smooth).  out (may be NULL) receives out[3 i + 0..2] = Q_i (N), w_i (m,
  *  rail under wheel i), z_i (m, wheel i).  @return WR_OK or the flags
  *  WR_INFO_CONTACT_LOST (some wheel has Q = 0 this step) and
- *  WR_INFO_NEAR_CRITICAL, or WR_EINVAL (r not finite, overflow; the stepper
- *  is left unchanged) or WR_EINTERNAL. */
+ *  WR_INFO_NEAR_CRITICAL, or WR_EINVAL (r not finite or |r| above 1 m,
+ *  overflow; the stepper is left unchanged and usable: the next step is
+ *  the one the refused step would have been) or WR_EINTERNAL. */
 WR_API int wr_train_step(wr_train *t, const double *r, double *out);
 
 /** n steps: r [n][N] (NULL: smooth), outputs [n][N] row-major (step x
