@@ -421,6 +421,6 @@ WR_API int wr_row_receptance(const wr_track *track, int n_cells, double omega, d
 #include "wr_spectra.h"
 #include "wr_trackfile.h"
 #include "wr_decay.h"
-#include "wr_profile.h"
+#include "wr_source.h"
 
 #endif /* WR_H */

@@ -1,5 +1,5 @@
-/* profile_envelope.c — the path of the centre of a wheel of radius R
- * rolling over a rail profile (wr_profile.h, "rolled" sources).
+/* source_envelope.c — the path of the centre of a wheel of radius R
+ * rolling over a rail profile (wr_source.h, "rolled" sources).
  *
  * The wheel resting on the rail at travel u is as high as the highest of
  * the circles of radius R centred above u that touch the profile from
@@ -17,17 +17,17 @@
  * search stops where even the highest vertex could no longer win
  * (-y_max + R - sqrt(R^2 - d^2) >= the best so far), or at distance R.
  *
- * Smooth dip z(s) >= 0 on [a, b]: the drop is 0 outside (the rail under u
- * is level and no point of the dip is higher); inside, the smallest of
- * z(s) + R - sqrt(R^2 - (u - s)^2) over [a, b] within R of u, found on a
- * grid of WR__DIP_GRID points and refined by golden-section search in the
- * two cells around the best one; the point under the centre is a
- * candidate too, so the path never exceeds the dip itself. */
+ * Smooth profile z(s) on a window [a, b] around u that the caller chooses
+ * (a dip: the dip within R of u, the level rail beyond it being no
+ * higher; a corrugation: the part within reach of u): the smallest of
+ * z(s) + R - sqrt(R^2 - (u - s)^2) over [a, b], found on a grid of `grid`
+ * points and refined by golden-section search in the two cells around the
+ * best one; the point under the centre is a candidate too, so the path
+ * never exceeds the profile itself. */
 #include <math.h>
 
-#include "profile_internal.h"
+#include "source_internal.h"
 
-#define WR__DIP_GRID 48
 #define WR__GOLDEN_ITER 60
 
 /* The tangent point's drop on segment (x0, y0)-(x1, y1), x1 > x0, or
@@ -82,40 +82,38 @@ double wr__poly_drop(size_t n, const double *x, const double *y, double ymax, do
     return best;
 }
 
-static double dip_drop_at(const wr_source *s, double u, double t)
+static double drop_at(const wr_source *s, double u, double t,
+                      double (*z)(const wr_source *s, double t))
 {
-    double a = fabs(t), z = a < 0.5 * s->length
-                                ? 0.5 * s->depth * (1 + cos(2 * WR_PI * a / s->length)) : 0.0;
-    return z + wr__sag(s->radius, fabs(u - t));
+    return z(s, t) + wr__sag(s->radius, fabs(u - t));
 }
 
-double wr__dip_rolled(const wr_source *s, double u)
+double wr__smooth_rolled(const wr_source *s, double u, double a, double b, int grid,
+                         double (*z)(const wr_source *s, double t))
 {
     const double g = 0.5 * (3.0 - sqrt(5.0)); /* golden section */
-    double a = fmax(-0.5 * s->length, u - s->radius), b = fmin(0.5 * s->length, u + s->radius);
     double h, best = HUGE_VAL, lo, hi, c, d, fc, fd;
     int k, kb = 0;
-    if (!(fabs(u) < 0.5 * s->length) || !(b > a))
-        return 0.0;
-    h = (b - a) / (WR__DIP_GRID - 1);
-    for (k = 0; k < WR__DIP_GRID; k++) {
-        double v = dip_drop_at(s, u, a + k * h);
+    h = (b - a) / (grid - 1);
+    for (k = 0; k < grid; k++) {
+        double v = drop_at(s, u, a + k * h, z);
         if (v < best)
             best = v, kb = k;
     }
     lo = a + (kb > 0 ? kb - 1 : 0) * h;
-    hi = a + (kb < WR__DIP_GRID - 1 ? kb + 1 : WR__DIP_GRID - 1) * h;
+    hi = a + (kb < grid - 1 ? kb + 1 : grid - 1) * h;
     c = lo + g * (hi - lo), d = hi - g * (hi - lo);
-    fc = dip_drop_at(s, u, c), fd = dip_drop_at(s, u, d);
+    fc = drop_at(s, u, c, z), fd = drop_at(s, u, d, z);
     for (k = 0; k < WR__GOLDEN_ITER && hi - lo > 1e-15 * (fabs(lo) + fabs(hi)); k++) {
         if (fc < fd) {
             hi = d, d = c, fd = fc;
-            c = lo + g * (hi - lo), fc = dip_drop_at(s, u, c);
+            c = lo + g * (hi - lo), fc = drop_at(s, u, c, z);
         } else {
             lo = c, c = d, fc = fd;
-            d = hi - g * (hi - lo), fd = dip_drop_at(s, u, d);
+            d = hi - g * (hi - lo), fd = drop_at(s, u, d, z);
         }
     }
-    /* and the point under the centre (the rolled path never exceeds the dip) */
-    return fmin(fmin(best, dip_drop_at(s, u, u)), fmin(fc, fd));
+    /* and the point under the centre (the rolled path never exceeds the
+     * profile) */
+    return fmin(fmin(best, drop_at(s, u, u, z)), fmin(fc, fd));
 }

@@ -1,4 +1,5 @@
-/* profile_measured.c — measured rail or wheel profiles (wr_profile.h):
+/* source_measured.c — measured rail or wheel profiles (wr_source.h, kind
+ * "measured"; parameters method, side, position, radius):
  * linear or monotone piecewise-cubic Hermite interpolation (PCHIP).
  *
  * PCHIP slopes (Fritsch & Butland 1984, the form SciPy's PchipInterpolator
@@ -15,7 +16,17 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "profile_internal.h"
+#include "source_internal.h"
+
+/* the kind's functions, named in the table (source_kinds.c) */
+int wr__measured_kind_init(wr_source *s, wr_error *err);
+double wr__measured_at(const wr_source *s, double u);
+
+#define METHOD(s) ((int)(s)->p[0])
+#define SIDE(s) ((int)(s)->p[1])
+/* Heights beyond this are not a rail or wheel profile (a profile in mm
+ * read as metres): the limit of the other kinds' depths. */
+#define HEIGHT_MAX 0.05
 
 static int sgn(double v) { return (v > 0) - (v < 0); }
 
@@ -55,9 +66,35 @@ static void pchip_slopes(size_t n, const double *x, const double *z, int wraps, 
 #undef SECANT
 }
 
+/* The rail's points, or one turn of the wheel. */
+static void set_extent(wr_source *s)
+{
+    if (SIDE(s) == WR_ON_WHEEL) {
+        s->ext_lo = 0, s->ext_hi = s->period;
+    } else {
+        /* a wheel rolling onto a bump of height h touches it that far
+         * before (a bump above its centre: R before, on its face) */
+        double h = s->px ? s->pymax : 0.0, R = s->radius;
+        double reach = h >= R ? R : h > 0 ? sqrt(h * (2 * R - h)) : 0.0;
+        s->ext_lo = s->x[0] - reach, s->ext_hi = s->x[s->n - 1] + reach;
+    }
+}
+
+int wr__measured_kind_init(wr_source *s, wr_error *err)
+{
+    if (SIDE(s) == WR_ON_WHEEL && !(s->radius > 0))
+        return wr__err(err, WR_EINVAL, "measured: radius = %g m: a wheel profile needs the "
+                       "wheel's radius (> 0)", s->radius);
+    if (SIDE(s) == WR_ON_RAIL && s->radius > 0 && METHOD(s) != WR_INTERP_LINEAR)
+        return wr__err(err, WR_EINVAL, "measured: method = %d: a rolled rail profile (radius = "
+                       "%g m) needs WR_INTERP_LINEAR (0)", METHOD(s), s->radius);
+    s->period = SIDE(s) == WR_ON_WHEEL ? 2 * WR_PI * s->radius : 0.0;
+    return WR_OK;
+}
+
 int wr__measured_init(wr_source *s, size_t n, const double *x, const double *z, wr_error *err)
 {
-    size_t i, off = s->side == WR_ON_WHEEL ? 1 : 0, m;
+    size_t i, off = SIDE(s) == WR_ON_WHEEL ? 1 : 0, m;
     double C = s->period;
     if (n < 2 || !x || !z)
         return wr__err(err, WR_EINVAL, "measured: %s", n < 2 ? "needs at least 2 points"
@@ -66,18 +103,25 @@ int wr__measured_init(wr_source *s, size_t n, const double *x, const double *z, 
         if (!wr__finite(x[i]) || !wr__finite(z[i]))
             return wr__err(err, WR_EINVAL, "measured: point %zu (x = %g m, z = %g m) is not finite",
                            i, x[i], z[i]);
+        if (fabs(z[i]) > HEIGHT_MAX)
+            return wr__err(err, WR_EINVAL, "measured: z[%zu] = %g m: too large (|z| at most %g m: "
+                           "rail and wheel irregularities stay well within it; a profile in mm?)",
+                           i, z[i], HEIGHT_MAX);
+        if (fabs(x[i]) > WR_SOURCE_TRAVEL_MAX)
+            return wr__err(err, WR_EINVAL, "measured: x[%zu] = %g m: beyond the travel limit %g m",
+                           i, x[i], WR_SOURCE_TRAVEL_MAX);
         if (i > 0 && !(x[i] > x[i - 1]))
             return wr__err(err, WR_EINVAL, "measured: x[%zu] = %.17g m is not above x[%zu] = %.17g m "
                            "(x must be strictly increasing)", i, x[i], i - 1, x[i - 1]);
     }
-    if (s->side == WR_ON_WHEEL && (x[0] < 0 || !(x[n - 1] < C)))
+    if (SIDE(s) == WR_ON_WHEEL && (x[0] < 0 || !(x[n - 1] < C)))
         return wr__err(err, WR_EINVAL, "measured: wheel arc positions x[0] = %g m .. x[%zu] = %g m "
                        "must lie in [0, 2 pi radius = %.17g m)", x[0], n - 1, x[n - 1], C);
     m = n + 2 * off;
     s->x = malloc(m * sizeof *s->x);
     s->z = malloc(m * sizeof *s->z);
-    s->d = s->method == WR_INTERP_PCHIP ? malloc(m * sizeof *s->d) : NULL;
-    if (!s->x || !s->z || (s->method == WR_INTERP_PCHIP && !s->d))
+    s->d = METHOD(s) == WR_INTERP_PCHIP ? malloc(m * sizeof *s->d) : NULL;
+    if (!s->x || !s->z || (METHOD(s) == WR_INTERP_PCHIP && !s->d))
         return wr__err(err, WR_ENOMEM, "measured: out of memory for %zu points", n);
     s->n = m;
     s->depth = 0;
@@ -102,12 +146,9 @@ int wr__measured_init(wr_source *s, size_t n, const double *x, const double *z, 
             return wr__err(err, WR_EINVAL, "measured: the interpolant overflows between x = %g m "
                            "and x = %g m (heights or slopes too large)", s->x[i], s->x[i + 1]);
     }
-    if (s->side == WR_ON_RAIL && s->radius > 0) { /* rolled: the polyline with its level ends */
-        s->pn = n + 2;
-        s->px = malloc(s->pn * sizeof *s->px);
-        s->py = malloc(s->pn * sizeof *s->py);
-        if (!s->px || !s->py)
-            return wr__err(err, WR_ENOMEM, "measured: out of memory for %zu points", n);
+    if (SIDE(s) == WR_ON_RAIL && s->radius > 0) { /* rolled: the polyline with its level ends */
+        if (wr__source_polyline(s, n + 2, err))
+            return WR_ENOMEM;
         s->px[0] = x[0], s->py[0] = 0;
         s->pymax = 0;
         for (i = 0; i < n; i++) {
@@ -117,6 +158,7 @@ int wr__measured_init(wr_source *s, size_t n, const double *x, const double *z, 
         }
         s->px[n + 1] = x[n - 1], s->py[n + 1] = 0;
     }
+    set_extent(s);
     return WR_OK;
 }
 
@@ -126,7 +168,7 @@ double wr__measured_at(const wr_source *s, double u)
     double h, t, v;
     if (s->px)
         return wr__poly_drop(s->pn, s->px, s->py, s->pymax, s->radius, u);
-    if (s->side == WR_ON_WHEEL && u < 0)
+    if (SIDE(s) == WR_ON_WHEEL && u < 0)
         u += s->period; /* the sampler reduced u to [-P/2, P/2) */
     if (u < s->x[0] || u > s->x[hi])
         return 0.0;

@@ -1,4 +1,4 @@
-/* test_profile.c — the excitation sources of wr_profile.h.
+/* test_source.c — the excitation sources of wr_source.h.
  *
  * References, each independent of the code under test:
  *   - sharp flat: the wheel-centre height written from the rotation of the
@@ -209,8 +209,9 @@ static void measured(void)
      * 1, 1, 2; at x = 1: w1 = 3, w2 = 3, slope 6 / (3/1 + 3/2) = 4/3; at
      * x = 2: secants of opposite sign, 0; end x = 0: ((2+1) 1 - 1 2)/2 =
      * 1/2; end x = 4: ((4 + 1)(-1) - 2 (2)) / 3 = -3, opposite-sign
-     * secants and |-3| <= 3 |-1|: kept */
-    const double x[4] = {0, 1, 2, 4}, z[4] = {0, 1, 3, 1};
+     * secants and |-3| <= 3 |-1|: kept; heights in mm (S = 1e-3 m), the
+     * interpolant being linear in them */
+    const double S = 1e-3, x[4] = {0, 1, 2, 4}, z[4] = {0, 1 * S, 3 * S, 1 * S};
     wr_source *lin = wr_source_measured_create(4, x, z, WR_INTERP_LINEAR, WR_ON_RAIL, 10.0, 0, NULL);
     wr_source *pc = wr_source_measured_create(4, x, z, WR_INTERP_PCHIP, WR_ON_RAIL, 10.0, 0, NULL);
     wr_source *wh;
@@ -218,14 +219,15 @@ static void measured(void)
     wrt_check(lin && pc, "measured: created");
     if (!lin || !pc)
         return;
-    wrt_check(at(lin, 10.5) == 0.5 && at(lin, 13.0) == 2.0 && at(lin, 9.99) == 0 &&
-              at(lin, 14.01) == 0 && at(pc, 12.0) == 3.0, "measured linear: points, between, outside");
+    wrt_check(at(lin, 10.5) == 0.5 * S && fabs(at(lin, 13.0) - 2.0 * S) < 1e-18 &&
+              at(lin, 9.99) == 0 && at(lin, 14.01) == 0 && at(pc, 12.0) == 3.0 * S,
+              "measured linear: points, between, outside");
     /* Hermite on [1, 2] at t = 1/2: z = (z0 + z1)/2 + h (d0 - d1)/8 */
-    want = 0.5 * (1 + 3) + h * (4.0 / 3.0 - 0.0) / 8.0;
-    wrt_check(fabs(at(pc, 11.0 + t) - want) < 1e-15, "measured PCHIP: %.15g = hand %.15g",
+    want = S * (0.5 * (1 + 3) + h * (4.0 / 3.0 - 0.0) / 8.0);
+    wrt_check(fabs(at(pc, 11.0 + t) - want) < 1e-18, "measured PCHIP: %.15g = hand %.15g",
               at(pc, 11.5), want);
-    want = 0.5 * (3 + 1) + 2.0 * (0.0 - (-3.0)) / 8.0;
-    wrt_check(fabs(at(pc, 13.0) - want) < 1e-15, "measured PCHIP: end slope by hand");
+    want = S * (0.5 * (3 + 1) + 2.0 * (0.0 - (-3.0)) / 8.0);
+    wrt_check(fabs(at(pc, 13.0) - want) < 1e-18, "measured PCHIP: end slope by hand");
     {
         const double xw[3] = {0.0, 1.0, 2.0}, zw[3] = {1e-4, 0, 0};
         wh = wr_source_measured_create(3, xw, zw, WR_INTERP_LINEAR, WR_ON_WHEEL, 0.5, 0.46, NULL);
@@ -255,17 +257,17 @@ static void errors(void)
     REFUSED(wr_source_flat_create(0.0, 0.46, WR_FLAT_SHARP, 0, 0, &e), "flat: length = 0");
     REFUSED(wr_source_flat_create(NAN, 0.46, WR_FLAT_SHARP, 0, 0, &e), "flat: length = nan");
     REFUSED(wr_source_flat_create(0.95, 0.46, WR_FLAT_SHARP, 0, 0, &e), "diameter");
-    REFUSED(wr_source_flat_create(0.05, 0.0, WR_FLAT_SHARP, 0, 0, &e), "wheel radius = 0");
+    REFUSED(wr_source_flat_create(0.05, 0.0, WR_FLAT_SHARP, 0, 0, &e), "flat: radius = 0 m: too small");
     REFUSED(wr_source_flat_create(0.05, 0.46, 7, 0, 0, &e), "shape = 7");
     REFUSED(wr_source_flat_create(0.05, 0.46, WR_FLAT_ROUNDED, 0, 0, &e), "rounded_length = 0");
     REFUSED(wr_source_flat_create(0.05, 0.46, WR_FLAT_ROUNDED, 3.0, 0, &e), "circumference");
     REFUSED(wr_source_flat_create(0.05, 0.46, WR_FLAT_SHARP, 0, INFINITY, &e), "position = inf");
     REFUSED(wr_source_joint_create(-0.01, 0.5, 0, 0, &e), "joint: angle = -0.01");
-    REFUSED(wr_source_joint_create(2.0, 0.5, 0, 0, &e), "below pi/2");
+    REFUSED(wr_source_joint_create(2.0, 0.5, 0, 0, &e), "joint: angle = 2 rad: too large");
     REFUSED(wr_source_joint_create(0.01, 0, 0, 0, &e), "joint: length = 0");
     REFUSED(wr_source_joint_create(0.01, 0.5, 0, -1, &e), "radius = -1");
     REFUSED(wr_source_step_create(0, 0, 0.46, &e), "step: height = 0");
-    REFUSED(wr_source_step_create(0.5, 0, 0.46, &e), "smaller than the wheel radius");
+    REFUSED(wr_source_step_create(0.5, 0, 0.46, &e), "step: height = 0.5 m: too large");
     REFUSED(wr_source_dip_create(-1e-4, 0.04, 0, 0, &e), "dip: depth = -0.0001");
     REFUSED(wr_source_dip_create(1e-4, NAN, 0, 0, &e), "dip: length = nan");
     REFUSED(wr_source_measured_create(1, xs, zs, 0, 0, 0, 0, &e), "at least 2 points");
@@ -276,10 +278,12 @@ static void errors(void)
     REFUSED(wr_source_measured_create(2, xs, zs, 0, WR_ON_WHEEL, 0, 0.2, &e), "[0, 2 pi radius");
     REFUSED(wr_source_measured_create(2, xs, zs, WR_INTERP_PCHIP, WR_ON_RAIL, 0, 0.46, &e),
             "needs WR_INTERP_LINEAR");
-    REFUSED(wr_source_dip_create(1e-4, 0.04, 0, -0.46, &e), "dip: wheel radius = -0.46");
+    REFUSED(wr_source_dip_create(1e-4, 0.04, 0, -0.46, &e), "dip: radius = -0.46");
     {
         double zbig[2] = {-DBL_MAX, DBL_MAX};
-        REFUSED(wr_source_measured_create(2, xs, zbig, 0, 0, 0, 0, &e), "interpolant overflows");
+        double xt[2] = {0, 5e-324}, zt[2] = {0, 0.01};
+        REFUSED(wr_source_measured_create(2, xs, zbig, 0, 0, 0, 0, &e), "z[0] = -1.79769e+308 m: too large");
+        REFUSED(wr_source_measured_create(2, xt, zt, 0, 0, 0, 0, &e), "interpolant overflows");
     }
     REFUSED(wr_source_flat_create(0.05, 1e200, WR_FLAT_SHARP, 0, 0, &e), "too large");
     REFUSED(wr_source_joint_create(0.01, 0.5, 0, 1e200, &e), "too large");
@@ -297,7 +301,7 @@ static void errors(void)
     wr_source_destroy(s);
 }
 
-void wrt_suite_profile(void)
+void wrt_suite_source(void)
 {
     sharp_flat();
     rounded_flat();
