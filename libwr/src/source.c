@@ -12,24 +12,28 @@
 static int check_param(const wr__source_kind *k, int rolled_ok, int i, double v, wr_error *err)
 {
     const wr__source_param *ps = &k->param[i];
-    const char *u = strcmp(ps->unit, "-") ? ps->unit : "";
+    /* " m", " rad", or nothing for a dimensionless one */
+    const char *u = strcmp(ps->unit, "-") ? ps->unit : "", *sp = *u ? " " : "";
     if (!wr__finite(v))
-        return wr__err(err, WR_EINVAL, "%s: %s = %g %s: must be finite", k->name, ps->name, v, u);
+        return wr__err(err, WR_EINVAL, "%s: %s = %g%s%s: must be finite", k->name, ps->name, v,
+                       sp, u);
     if (ps->role == WR_SOURCE_PARAM_RADIUS && v == 0 && rolled_ok)
         return WR_OK;
     if (ps->lo == 0 && ps->lo_open && v <= 0)
-        return wr__err(err, WR_EINVAL, "%s: %s = %g %s: must be positive and finite", k->name,
-                       ps->name, v, u);
+        return wr__err(err, WR_EINVAL, "%s: %s = %g%s%s: must be positive and finite", k->name,
+                       ps->name, v, sp, u);
     if ((ps->role == WR_SOURCE_PARAM_INTEGER || ps->role == WR_SOURCE_PARAM_CHOICE) &&
         v != floor(v))
         return wr__err(err, WR_EINVAL, "%s: %s = %g: must be a whole number (%s)", k->name,
                        ps->name, v, ps->why);
     if (v < ps->lo || (ps->lo_open && v == ps->lo))
-        return wr__err(err, WR_EINVAL, "%s: %s = %g %s: too small (%s %g %s: %s)", k->name,
-                       ps->name, v, u, ps->lo_open ? "above" : "at least", ps->lo, u, ps->why);
+        return wr__err(err, WR_EINVAL, "%s: %s = %g%s%s: too small (%s %g%s%s: %s)", k->name,
+                       ps->name, v, sp, u, ps->lo_open ? "above" : "at least", ps->lo, sp, u,
+                       ps->why);
     if (v > ps->hi || (ps->hi_open && v == ps->hi))
-        return wr__err(err, WR_EINVAL, "%s: %s = %g %s: too large (%s %g %s: %s)", k->name,
-                       ps->name, v, u, ps->hi_open ? "below" : "at most", ps->hi, u, ps->why);
+        return wr__err(err, WR_EINVAL, "%s: %s = %g%s%s: too large (%s %g%s%s: %s)", k->name,
+                       ps->name, v, sp, u, ps->hi_open ? "below" : "at most", ps->hi, sp, u,
+                       ps->why);
     return WR_OK;
 }
 
