@@ -15,8 +15,11 @@ from .green import Green, Kernel, green_time
 from .contact import Result, Wheel, damper_attenuation, kernel, kernel_from_table
 from .roughness import Roughness
 from .defects import (DippedJoint, LocalDip, MeasuredProfile, RailStep, Source, SourceSum,
-                      WheelFlat)
+                      TableSource, WheelFlat)
 from . import defects
+from . import sourcekinds
+# the classes the source table adds (wr.Corrugation, wr.WheelPolygon, ...)
+globals().update({c.__name__: c for c in defects.CLASSES.values()})
 from .vehicle import Vehicle
 from . import multiwheel_linear
 from . import spectra
@@ -44,7 +47,9 @@ __all__ = [
     "Result", "Wheel", "damper_attenuation", "kernel_from_table", "simulate",
     "Roughness", "spectra", "impactref",
     "WheelFlat", "DippedJoint", "RailStep", "LocalDip", "MeasuredProfile", "Source", "SourceSum",
-    "defects",
+    "defects", "sourcekinds", "TableSource",
+    *[c.__name__ for c in defects.CLASSES.values()
+      if c.__name__ not in ("WheelFlat", "DippedJoint", "RailStep", "LocalDip", "MeasuredProfile")],
     "Vehicle", "multiwheel_linear", "KernelSet", "TrainResult", "train",
     "FiniteTrack",
     "DecayRate", "Propagation", "iso3095_decay_limit", "decay", "atomicfile",

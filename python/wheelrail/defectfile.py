@@ -18,9 +18,11 @@
     file = "rail.csv"              # file), on, method, unit, position, rolled
     unit = "mm"
 
-Types: flat, joint, step (height, position, rolled), dip (depth, length,
-position, rolled), measured, roughness (the publication's random roughness:
-seed).
+Types: every kind of the source table (wheelrail.sourcekinds; flat,
+joint, step (height, position, rolled), dip (depth, length, position,
+rolled), measured, corrugation (amplitude, wavelength, count, position,
+rolled), wheel_polygon (order, amplitude, position), ...) with the keys of
+its class, and roughness (the publication's random roughness: seed).
 Lengths in metres, angles in radians, as the Python classes.  An unknown
 type or key, a missing key or a bad value raises WrValueError naming the
 file, the source's number (from 1) and the key.
@@ -35,23 +37,16 @@ from ._native import lib
 
 __all__ = ["SOURCE_TYPES", "load_defects", "parse_defects"]
 
-# type: (class or factory, required keys, optional keys)
-SOURCE_TYPES = {
-    "flat": (defects.WheelFlat, ("length",), ("shape", "rounded_length", "position")),
-    "joint": (defects.DippedJoint, ("angle", "length"), ("position", "rolled")),
-    "step": (defects.RailStep, ("height",), ("position", "rolled")),
-    "dip": (defects.LocalDip, ("depth", "length"), ("position", "rolled")),
-    "measured": (None, ("file",), ("on", "method", "unit", "position", "rolled")),
-    "roughness": (None, (), ("seed",)),
-}
+# type: (class or None, required keys, optional keys): the source table's
+# kinds with their classes' keys, and the random roughness
+SOURCE_TYPES = {**{name: (cls, *cls.file_keys) for name, cls in defects.CLASSES.items()},
+                "roughness": (None, (), ("seed",))}
 
 
 def _make(kind, keys, base):
-    if kind == "measured":
-        path = keys.pop("file")
-        if not isinstance(path, str):
-            raise checks.invalid(f"file = {checks.shown(path)}: expected a path (string)")
-        return defects.MeasuredProfile.from_csv(os.path.join(base, path), **keys)
+    cls = SOURCE_TYPES[kind][0]
+    if hasattr(cls, "from_defect_file"):
+        return cls.from_defect_file(keys, base)
     if kind == "roughness":
         from .roughness import Roughness
         return Roughness.paper(**({"seed": checks.integer(keys["seed"], "seed", minimum=0)}

@@ -1,5 +1,6 @@
 """Discrete excitation sources: wheel flats, dipped joints and welds, rail
-steps, local dips (squats) and measured profiles (libwr wr_profile.h).
+steps, local dips (squats), measured profiles, rail corrugation, polygonal
+wheels: every kind of libwr's table (wr_source.h, wheelrail.sourcekinds).
 
     flat = wr.WheelFlat(0.05)                       # 50 mm sharp flat, wheel radius from the run
     joint = wr.DippedJoint(angle=0.01, length=0.6, position=20.0)
@@ -22,22 +23,32 @@ wheel is refused.
 The geometry of each source (the wheel-centre path over a flat versus the
 flat's profile depth, the rounded flat, the joint, step and dip, the
 resampling of measured data) is derived in docs/defects.md and
-libwr/include/wr_profile.h.  Sources are immutable and may be shared
+libwr/include/wr_source.h.  Sources are immutable and may be shared
 between threads.
+
+The kinds with hand-written classes (WheelFlat, DippedJoint, RailStep,
+LocalDip, MeasuredProfile) take Python-friendly arguments (shape="sharp",
+rolled=True); every other kind of the C table gets a class built from it
+(TableSource: its parameters by position or name, in the table's order and
+units, e.g. wr.Corrugation(amplitude, wavelength, count, position=0.0) and
+wr.WheelPolygon(order, amplitude, position=0.0)); CLASSES maps every kind's
+name to its class.
 """
 from __future__ import annotations
 
 import abc
+import inspect
 import math
+import os
 
 import numpy as np
 
-from . import checks, errors
+from . import checks, errors, sourcekinds
 from ._native import as_double_array, check_error, dptr, dptr_out, ffi, lib, new_error
 from .memory import require
 
 __all__ = ["WHEEL_RADIUS", "Source", "SourceSum", "WheelFlat", "DippedJoint", "RailStep",
-           "LocalDip", "MeasuredProfile"]
+           "LocalDip", "MeasuredProfile", "TableSource", "CLASSES"]
 
 #: Default wheel radius (m): 0.46 m, half the 920 mm nominal diameter of a
 #: new wheel common on European passenger and freight vehicles.  The
@@ -86,6 +97,11 @@ class Source(abc.ABC):
     def _zone(self):
         return None
 
+    @property
+    def on_wheel(self) -> bool:
+        """Whether the source rides on the wheel (recurring every turn)."""
+        return False
+
 
 class _Native(Source):
     """A source backed by one wr_source handle (immutable: shared freely)."""
@@ -99,8 +115,12 @@ class _Native(Source):
         err = new_error()
         check_error(lib.wr_source_sample(self._ptr, x0, n, step, 1, dptr_out(out), err), err)
 
-    #: the name of the source in messages ("flat", "joint", ...)
+    #: the name of the source in messages ("flat", "joint", ...): its kind's
     what = "source"
+
+    @property
+    def on_wheel(self) -> bool:
+        return sourcekinds.kind(self.what).borne == "wheel"
 
     def for_wheel(self, wheel):
         if not self.needs_radius:
@@ -175,6 +195,8 @@ class WheelFlat(_Native):
 
     needs_radius = True
     what = "flat"
+    #: a defect file's keys: (required, optional)
+    file_keys = (("length",), ("shape", "rounded_length", "position"))
 
     def __init__(self, length, shape="sharp", rounded_length=None, position=0.0, radius=None):
         self.length = checks.number(length, "flat: length", positive=True, unit="m")
@@ -233,6 +255,7 @@ class DippedJoint(_RailPiece):
 
     needs_radius = True
     what = "joint"
+    file_keys = (("angle", "length"), ("position", "rolled"))
 
     def __init__(self, angle, length, position=0.0, rolled=True, radius=None):
         self.angle = checks.number(angle, "joint: angle", positive=True, unit="rad")
@@ -261,6 +284,7 @@ class RailStep(_RailPiece):
 
     needs_radius = True
     what = "step"
+    file_keys = (("height",), ("position", "rolled"))
 
     def __init__(self, height, position=0.0, rolled=True, radius=None):
         self.height = checks.number(height, "step: height", unit="m")
@@ -292,6 +316,7 @@ class LocalDip(_RailPiece):
     wheel centre over it (the wheel bridges a dip sharper than itself)."""
 
     what = "dip"
+    file_keys = (("depth", "length"), ("position", "rolled"))
 
     def __init__(self, depth, length, position=0.0, rolled=False, radius=None):
         depth = checks.number(depth, "dip: depth", positive=True, unit="m")
@@ -331,6 +356,7 @@ class MeasuredProfile(_Native):
     """
 
     what = "measured"
+    file_keys = (("file",), ("on", "method", "unit", "position", "rolled"))
 
     def __init__(self, x, z, on="rail", method="linear", position=0.0, rolled=False, radius=None):
         xa, za = as_double_array(x, "measured: x"), as_double_array(z, "measured: z")
@@ -368,6 +394,19 @@ class MeasuredProfile(_Native):
 
     def _zone(self):
         return self.extent if self.on == "rail" else None
+
+    @property
+    def on_wheel(self) -> bool:
+        return self.on == "wheel"
+
+    @classmethod
+    def from_defect_file(cls, keys, base):
+        """The source of a defect file's [[source]] table (keys without
+        "type"; "file" relative to the folder `base`)."""
+        path = keys.pop("file")
+        if not isinstance(path, str):
+            raise checks.invalid(f"file = {checks.shown(path)}: expected a path (string)")
+        return cls.from_csv(os.path.join(base, path), **keys)
 
     @classmethod
     def from_csv(cls, path, on="rail", method="linear", position=0.0, rolled=False, radius=None,
@@ -417,6 +456,112 @@ class MeasuredProfile(_Native):
                    radius=radius)
 
 
+class TableSource(_Native):
+    """A source of one kind of the C table, built from its entry: values by
+    position or by name in the table's order and units (defaults where the
+    table gives them), rolled= for rail kinds that may be rolled over,
+    radius= (m) as for the other sources (None: the run's wheel's).  The
+    C library checks every value against the table's limits."""
+
+    #: the kind (a wheelrail.sourcekinds.Kind), set on each generated class
+    kind = None
+
+    def __init__(self, *args, rolled=None, radius=None, **kwargs):
+        k, what = self.kind, self.kind.name
+        names = [p.name for p in k.values]
+        if len(args) > len(names):
+            raise checks.invalid(f"{what}: {len(args)} values given: expected at most "
+                                 f"{len(names)} ({', '.join(names)})")
+        given = dict(zip(names, args))
+        for key, v in kwargs.items():
+            if key not in names:
+                raise checks.invalid(f"{what}: unknown parameter {key!r}; expected "
+                                     f"{', '.join(names)}")
+            if key in given:
+                raise checks.invalid(f"{what}: {key} given twice")
+            given[key] = v
+        self.values = {}
+        for p in k.values:
+            if p.name not in given and p.default is None:
+                raise checks.invalid(f"{what}: missing {p.name} ({p.describe()})")
+            v = given.get(p.name, p.default)
+            self.values[p.name] = checks.number(v, f"{what}: {p.name}",
+                                                unit="" if p.unit == "-" else p.unit)
+        self._args = dict(self.values)
+        if k.rolled in ("raw", "rolled"):
+            self.rolled = checks.flag(k.rolled == "rolled" if rolled is None else rolled,
+                                      f"{what}: rolled")
+            self.needs_radius = self.rolled
+            self._args["rolled"] = self.rolled
+        elif rolled is not None:
+            raise checks.invalid(f"{what}: rolled = {checks.shown(rolled)}: this kind is "
+                                 f"{'on the wheel' if k.rolled == 'needed' else 'never rolled'}")
+        else:
+            self.rolled, self.needs_radius = False, k.rolled == "needed"
+        self.radius = _radius(radius, what)
+        self.effective_radius = _effective(self.radius, self.needs_radius)
+        params = ffi.new("double[]", [self.effective_radius if p.role == "radius"
+                                      else self.values[p.name] for p in k.params] or [0.0])
+        err = new_error()
+        self._set_handle(lib.wr_source_create(k.index, params, err), err)
+
+    def __getattr__(self, name):  # the values as attributes (amplitude, ...)
+        values = self.__dict__.get("values", {})
+        if name in values:
+            return values[name]
+        raise AttributeError(name)
+
+    @property
+    def what(self):
+        return self.kind.name
+
+    def __repr__(self):
+        vals = ", ".join(f"{n}={v:g}" for n, v in self.values.items())
+        extra = f", rolled={self.rolled}" if "rolled" in self._args else ""
+        return f"{type(self).__name__}({vals}{extra})"
+
+    def _zone(self):
+        return self.extent if self.kind.borne == "rail" else None
+
+
+def _table_class(k):
+    """The class of kind k: its docstring and signature from the table."""
+    lines = [f"{k.summary[:1].upper()}{k.summary[1:]} (kind {k.name!r} of the C table, on the "
+             f"{k.borne}).", "", "Parameters, in order:"]
+    lines += [f"  {p.describe()}" + ("" if p.default is None else f" (default {p.default:g})")
+              for p in k.values]
+    if k.rolled in ("raw", "rolled"):
+        lines.append(f"  rolled: the path of the wheel centre over it (default {k.rolled == 'rolled'})")
+    if k.has_radius:
+        lines.append("  radius: the wheel's (m); None takes the run's wheel's")
+    P = inspect.Parameter
+    sig = [P(p.name, P.POSITIONAL_OR_KEYWORD, default=P.empty if p.default is None else p.default)
+           for p in k.values]
+    if k.rolled in ("raw", "rolled"):
+        sig.append(P("rolled", P.KEYWORD_ONLY, default=k.rolled == "rolled"))
+    if k.has_radius:
+        sig.append(P("radius", P.KEYWORD_ONLY, default=None))
+    cls = type(k.class_name, (TableSource,), {"kind": k, "__doc__": "\n".join(lines),
+                                              "__module__": __name__})
+    cls.__signature__ = inspect.Signature(sig)
+    cls.file_keys = (tuple(p.name for p in k.values if p.default is None),
+                     tuple(p.name for p in k.values if p.default is not None)
+                     + (("rolled",) if k.rolled in ("raw", "rolled") else ()))
+    return cls
+
+
+_HAND_WRITTEN = {c.what: c for c in (WheelFlat, DippedJoint, RailStep, LocalDip, MeasuredProfile)}
+
+#: every kind's class, by the kind's name, in the C table's order
+CLASSES = {k.name: _HAND_WRITTEN.get(k.name) or _table_class(k) for k in sourcekinds.KINDS}
+for _cls in CLASSES.values():
+    if _cls.__name__ not in globals():
+        globals()[_cls.__name__] = _cls
+        __all__.append(_cls.__name__)
+for _k in sourcekinds.KINDS:
+    CLASSES[_k.name].kind = _k
+
+
 def _overlaps(parts):
     """Refuse local rail defects whose transition zones overlap: their
     inputs are wheel-centre paths (or shapes defined on a level rail), which
@@ -446,6 +591,10 @@ class SourceSum(Source):
         _overlaps(flat)
         self.parts = tuple(flat)
         self.needs_radius = any(getattr(p, "needs_radius", False) for p in flat)
+
+    @property
+    def on_wheel(self) -> bool:
+        return any(getattr(p, "on_wheel", False) for p in self.parts)
 
     def __repr__(self):
         return " + ".join(repr(p) for p in self.parts)

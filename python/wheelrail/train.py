@@ -32,7 +32,6 @@ from ._native import (NativeObject, as_double_array, check_error, dptr, dptr_out
                       lib, new_error)
 from .contact import (DEFAULT_STEP, RUN_BYTES_PER_STEP, STARTS, Result, Wheel, _divisor_step,
                       check_run_arguments, dt_limit)
-from .defects import MeasuredProfile, WheelFlat
 from .memory import require
 from .track import Track
 from .vehicle import Vehicle
@@ -262,11 +261,7 @@ def default_step(track, vehicle: Vehicle, speed: float) -> float:
 
 def _on_wheel(source) -> bool:
     """Whether a defect source (or any part of a sum) rides on the wheel."""
-    parts = getattr(source, "parts", None)
-    if parts is not None:
-        return any(_on_wheel(p) for p in parts)
-    return isinstance(source, WheelFlat) or (isinstance(source, MeasuredProfile)
-                                             and source.on == "wheel")
+    return bool(getattr(source, "on_wheel", False))
 
 
 def _wheel_rows(wheel_roughness, n, step, N, wheel):

@@ -81,7 +81,9 @@ def test_bad_defect_files(tmp_path, text, needle):
 
 @pytest.mark.parametrize("extra, needle", [
     (("--flat-length", "-0.05"), "flat: length = -0.05 m: must be positive"),
-    (("--flat-length", "1.0"), "must be shorter than the wheel diameter 2 radius = 0.92 m"),
+    (("--flat-length", "1.0"), "flat: length = 1 m: too large (at most 0.3 m"),
+    (("--wheel-radius", "0.12", "--flat-length", "0.25"),
+     "must be shorter than the wheel diameter 2 radius = 0.24 m"),
     (("--flat-length", "0.05", "--flat-rounded-length", "0.1"), "needs --flat-shape rounded"),
     (("--joint", "0.01,0.5"), "--joint '0.01,0.5': expected 3 numbers ANGLE,LENGTH,POSITION"),
     (("--joint", "0.0,0.5,1.0"), "joint: angle = 0.0 rad: must be positive"),
@@ -96,8 +98,9 @@ def test_bad_options_exit_2(cli_refuses, tmp_path, extra, needle):
 
 
 def test_option_radius_reaches_the_sources(cli):
-    # a 1 m flat fits a 0.6 m wheel: the option's radius is used to check it
-    r = cli(*RUN, "--wheel-radius", "0.6", "--flat-length", "1.0", "--length", "0.01")
+    # the option's radius reaches the flat (a chord too long for it is
+    # refused above, naming its diameter)
+    r = cli(*RUN, "--wheel-radius", "0.6", "--flat-length", "0.2", "--length", "0.01")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["wheel_radius_m"] == 0.6
 

@@ -1,8 +1,29 @@
 """Command-line options of the discrete defects (wheelrail run): a wheel
-flat, joints, steps, dips, a measured profile, a defect file (TOML), the
-wheel radius.  sources_from_args builds one source (or None) from them."""
+flat, a measured profile, a defect file (TOML), the wheel radius, and one
+repeatable option per kind of the source table whose values are all
+numbers (--joint ANGLE,LENGTH,POSITION, --rail-step, --dip, --corrugation,
+--wheel-polygon, ...: built from wheelrail.sourcekinds).
+sources_from_args builds one source (or None) from them."""
 from ..defectfile import load_defects
-from ..defects import WHEEL_RADIUS, DippedJoint, LocalDip, MeasuredProfile, RailStep, WheelFlat
+from ..defects import CLASSES, WHEEL_RADIUS, MeasuredProfile, WheelFlat
+from ..sourcekinds import KINDS
+
+# option names that differ from the kind's (--step is the travel per step)
+_OPTION = {"step": "rail-step"}
+
+
+def _listed_kinds():
+    """The kinds given as one option of numbers: no choices, no points."""
+    return [k for k in KINDS if not k.needs_points and k.name != "flat"
+            and all(p.role != "choice" for p in k.params)]
+
+
+def _option(k):
+    return _OPTION.get(k.name, k.name.replace("_", "-"))
+
+
+def _dest(k):
+    return "kind_" + k.name
 
 
 def _numbers(text, names, option):
@@ -27,19 +48,19 @@ def add_defect_options(p):
                    help="length of the rounded flat, m (default the flat length)")
     g.add_argument("--flat-position", type=float, default=0.0,
                    help="travel at which the flat's centre first reaches the contact, m")
-    g.add_argument("--joint", action="append", default=[], metavar="ANGLE,LENGTH,POSITION",
-                   help="dipped joint: total dip angle (rad), dipped length (m), position (m); "
-                        "repeatable")
-    g.add_argument("--rail-step", action="append", default=[], metavar="HEIGHT,POSITION",
-                   help="rail step: height (m, > 0 up), position (m); repeatable")
-    g.add_argument("--dip", action="append", default=[], metavar="DEPTH,LENGTH,POSITION",
-                   help="cosine dip (squat): depth (m), length (m), position (m); repeatable")
+    for k in _listed_kinds():
+        units = ", ".join(f"{p.name} ({p.unit})" if p.unit != "-" else p.name for p in k.values)
+        g.add_argument(f"--{_option(k)}", action="append", default=[], dest=_dest(k),
+                       metavar=",".join(p.name.upper() for p in k.values),
+                       help=f"{k.summary}: {units}; repeatable")
+    rolled = ", ".join(_option(k) for k in _listed_kinds() if k.rolled == "rolled")
+    smooth = ", ".join(_option(k) for k in _listed_kinds() if k.rolled == "raw")
     g.add_argument("--raw-rail", action="store_true",
-                   help="joints and steps as the raw rail profile (default: the path of the "
+                   help=f"{rolled} as the raw rail profile (default: the path of the "
                         "wheel centre rolling over them)")
     g.add_argument("--rolled-smooth", action="store_true",
-                   help="dips and the measured rail profile as the path of the wheel centre "
-                        "rolling over them (default: the shapes themselves)")
+                   help=f"{smooth} and the measured rail profile as the path of the wheel "
+                        "centre rolling over them (default: the shapes themselves)")
     g.add_argument("--measured", default=None, metavar="CSV",
                    help="measured profile: CSV of position, height (positive down)")
     g.add_argument("--measured-on", choices=["rail", "wheel"], default="rail")
@@ -69,17 +90,17 @@ def sources_from_args(args):
             raise ValueError("--flat-rounded-length: needs --flat-shape rounded")
         parts.append(WheelFlat(args.flat_length, args.flat_shape, args.flat_rounded_length,
                                args.flat_position, radius=radius))
-    rolled = not args.raw_rail
-    for text in args.joint:
-        a, length, pos = _numbers(text, ("ANGLE", "LENGTH", "POSITION"), "--joint")
-        parts.append(DippedJoint(a, length, pos, rolled=rolled, radius=radius if rolled else None))
-    for text in args.rail_step:
-        h, pos = _numbers(text, ("HEIGHT", "POSITION"), "--rail-step")
-        parts.append(RailStep(h, pos, rolled=rolled, radius=radius if rolled else None))
-    for text in args.dip:
-        d, length, pos = _numbers(text, ("DEPTH", "LENGTH", "POSITION"), "--dip")
-        parts.append(LocalDip(d, length, pos, rolled=args.rolled_smooth,
-                              radius=radius if args.rolled_smooth else None))
+    for k in _listed_kinds():
+        names = tuple(p.name.upper() for p in k.values)
+        for text in getattr(args, _dest(k)):
+            values = _numbers(text, names, f"--{_option(k)}")
+            if k.rolled in ("raw", "rolled"):
+                # sharp profiles (rolled by default) by --raw-rail, smooth ones by --rolled-smooth
+                rolled = not args.raw_rail if k.rolled == "rolled" else args.rolled_smooth
+                parts.append(CLASSES[k.name](*values, rolled=rolled,
+                                             radius=radius if rolled else None))
+            else:
+                parts.append(CLASSES[k.name](*values, radius=radius if k.has_radius else None))
     if args.measured:
         parts.append(MeasuredProfile.from_csv(args.measured, on=args.measured_on,
                                               method=args.measured_method,
