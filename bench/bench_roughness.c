@@ -22,14 +22,14 @@ static double now(void)
 }
 
 /* Best of `reps` runs of sample(x0 = 0, n). */
-static double time_sample(wr_profile *p, size_t n, double *out, int reps)
+static double time_sample(wr_roughness_sampler *p, size_t n, double *out, int reps)
 {
     double best = 1e300;
     int i;
     for (i = 0; i < reps; i++) {
         double t0 = now();
-        if (wr_profile_sample(p, 0.0, n, out) != WR_OK) {
-            printf("sample failed: %s\n", wr_profile_errmsg(p));
+        if (wr_roughness_sampler_sample(p, 0.0, n, out) != WR_OK) {
+            printf("sample failed: %s\n", wr_roughness_sampler_errmsg(p));
             exit(1);
         }
         best = fmin(best, now() - t0);
@@ -40,10 +40,10 @@ static double time_sample(wr_profile *p, size_t n, double *out, int reps)
 int main(void)
 {
     wr_roughness_config c;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_error e;
     wr_roughness *r;
-    wr_profile *p_auto, *p_100;
+    wr_roughness_sampler *p_auto, *p_100;
     size_t nb, n100 = 50001, nfull, j, k, M = 16;
     double t0, t_create, t_plan_auto, t_plan_100, t_100_auto, t_100_fit, t_full, t_dd, t_plain;
     double *out, *w, *a, *ph, x[16], d[16], plain[16], worst = 0, rms;
@@ -58,19 +58,19 @@ int main(void)
     }
     nb = wr_roughness_count(r);
     rms = wr_roughness_rms(r);
-    wr_profile_config_init(&pc);
+    wr_roughness_sampler_config_init(&pc);
     t0 = now();
-    p_auto = wr_profile_create(r, &pc, &e);
+    p_auto = wr_roughness_sampler_create(r, &pc, &e);
     t_plan_auto = now() - t0;
     pc.block = n100;
     t0 = now();
-    p_100 = wr_profile_create(r, &pc, &e);
+    p_100 = wr_roughness_sampler_create(r, &pc, &e);
     t_plan_100 = now() - t0;
     if (!p_auto || !p_100) {
         printf("profile create failed: %s\n", e.message);
         return 1;
     }
-    nfull = wr_profile_max_samples(p_auto);
+    nfull = wr_roughness_sampler_max_samples(p_auto);
     out = malloc(nfull * sizeof *out);
     t_100_auto = time_sample(p_auto, n100, out, 3);
     t_100_fit = time_sample(p_100, n100, out, 3);
@@ -110,9 +110,9 @@ int main(void)
            wr_roughness_period(r), 1e6 * rms);
     printf("  %-40s %8.3f s\n", "create (amplitudes + phases)", t_create);
     printf("  %-40s %8.3f s  (block %zu, FFT size %zu)\n", "sampler create, auto block",
-           t_plan_auto, wr_profile_block(p_auto), wr_profile_fft_size(p_auto));
+           t_plan_auto, wr_roughness_sampler_block(p_auto), wr_roughness_sampler_fft_size(p_auto));
     printf("  %-40s %8.3f s  (block %zu, FFT size %zu)\n", "sampler create, block fitted to 100 m",
-           t_plan_100, wr_profile_block(p_100), wr_profile_fft_size(p_100));
+           t_plan_100, wr_roughness_sampler_block(p_100), wr_roughness_sampler_fft_size(p_100));
     printf("FFT synthesis (best of 3):\n");
     printf("  %-40s %8.4f s  %10.3g samples/s\n", "100 m at 2 mm (50001), auto block", t_100_auto,
            (double)n100 / t_100_auto);
@@ -143,8 +143,8 @@ int main(void)
     free(w);
     free(a);
     free(ph);
-    wr_profile_destroy(p_auto);
-    wr_profile_destroy(p_100);
+    wr_roughness_sampler_destroy(p_auto);
+    wr_roughness_sampler_destroy(p_100);
     wr_roughness_destroy(r);
     return worst <= 1e-12 ? 0 : 1;
 }

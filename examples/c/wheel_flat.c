@@ -1,6 +1,6 @@
 /*
  * wheel_flat.c — discrete defects from C: a 50 mm wheel flat and a dipped
- * joint (wr_profile.h) sampled into one input, and a contact run over them
+ * joint (wr_source.h) sampled into one input, and a contact run over them
  * at 30 m/s, each result checked against an independent expectation.
  *
  * Also valid C++17 (tests/packaging/cpp.sh builds every example as C++).

@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(libwr_examples LANGUAGES C CXX)
 
-set(LIBWR_VERSION_WANTED 0.1 CACHE STRING "version asked of find_package(libwr)")
+set(LIBWR_VERSION_WANTED 0.2 CACHE STRING "version asked of find_package(libwr)")
 find_package(libwr ${LIBWR_VERSION_WANTED} CONFIG REQUIRED)
 message(STATUS "libwr ${libwr_VERSION} (core-only: ${libwr_CORE_ONLY})")
 

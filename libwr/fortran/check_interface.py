@@ -4,9 +4,9 @@ or a constant fails (make test-fortran).
 Read both sides (the headers with libwr/tools/wrapi.py, the module with the
 small reader below, which knows the layout libwr.f90 is written in) and
 require:
-  - coverage: every function of wr.h, wr_contact.h, wr_profile.h and wr_train.h, the kernel and grid
+  - coverage: every function of wr.h, wr_contact.h, wr_source.h and wr_train.h, the kernel and grid
     functions (wr_kernel_*, wr_grid_*) of wr_green.h / wr_kernel.h, every
-    struct they take, every enum constant of wr.h, wr_contact.h and wr_profile.h and the
+    struct they take, every enum constant of wr.h, wr_contact.h and wr_source.h and the
     integer macros the module uses;
   - structs: the same fields in the same order, each of the interoperable
     Fortran type of the C type (double -> real(c_double), int ->
@@ -136,7 +136,7 @@ def parse_module(path):
 def required_functions():
     inc = wrapi.INCLUDE
     fns = wrapi.functions([os.path.join(inc, h)
-                           for h in ("wr.h", "wr_contact.h", "wr_profile.h", "wr_train.h")])
+                           for h in ("wr.h", "wr_contact.h", "wr_source.h", "wr_train.h")])
     for h in ("wr_green.h", "wr_kernel.h"):
         p = os.path.join(inc, h)
         if os.path.exists(p):
@@ -260,7 +260,7 @@ def check(module):
     # constants
     inc = wrapi.INCLUDE
     req = {k for vals in wrapi.enums([os.path.join(inc, h) for h in ("wr.h", "wr_contact.h",
-                                                                      "wr_profile.h")]).values()
+                                                                      "wr_source.h")]).values()
            for k in vals}
     req |= {"WR_ERRMSG_SIZE", "WR_ATTACHMENT_MAX_PARAMS"}
     for k in sorted(req - set(fparams)):

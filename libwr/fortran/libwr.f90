@@ -4,7 +4,7 @@
 ! model, the exact periodic receptance and the reference methods), the kernel
 ! table and grid of wr_green.h / wr_kernel.h, the critical speed of
 ! wr_critical.h, the contact stepper of wr_contact.h, the excitation
-! sources of wr_profile.h and the N-wheel kernel set, vehicle and stepper of
+! sources of wr_source.h and the N-wheel kernel set, vehicle and stepper of
 ! wr_train.h.  Every name,
 ! unit and convention is the C one; see the C headers for the documentation
 ! of each function.  This file is checked against the headers by
@@ -62,12 +62,18 @@ module libwr
   integer(c_int), parameter :: WR_PAD_STIFF = 0, WR_PAD_SOFT = 1
   ! enum wr_start
   integer(c_int), parameter :: WR_START_STATIC = 0, WR_START_REST = 1
-  ! wr_profile.h: enum wr_source_kind, wr_flat_shape, wr_interp_method, wr_profile_side
+  ! wr_source.h: enum wr_source_kind, wr_flat_shape, wr_interp_method, wr_source_side,
+  ! wr_source_role, wr_source_rolled (the table holds more kinds than the enum)
   integer(c_int), parameter :: WR_SOURCE_FLAT = 0, WR_SOURCE_JOINT = 1, WR_SOURCE_STEP = 2, &
                                WR_SOURCE_DIP = 3, WR_SOURCE_MEASURED = 4
   integer(c_int), parameter :: WR_FLAT_SHARP = 0, WR_FLAT_ROUNDED = 1
   integer(c_int), parameter :: WR_INTERP_LINEAR = 0, WR_INTERP_PCHIP = 1
-  integer(c_int), parameter :: WR_ON_RAIL = 0, WR_ON_WHEEL = 1
+  integer(c_int), parameter :: WR_ON_RAIL = 0, WR_ON_WHEEL = 1, WR_ON_EITHER = 2
+  integer(c_int), parameter :: WR_SOURCE_PARAM_REAL = 0, WR_SOURCE_PARAM_INTEGER = 1, &
+                               WR_SOURCE_PARAM_CHOICE = 2, WR_SOURCE_PARAM_POSITION = 3, &
+                               WR_SOURCE_PARAM_RADIUS = 4
+  integer(c_int), parameter :: WR_SOURCE_ROLLED_NEVER = -2, WR_SOURCE_RADIUS_NEEDED = -1, &
+                               WR_SOURCE_RAW_DEFAULT = 0, WR_SOURCE_ROLLED_DEFAULT = 1
 
   ! ---------------------------------------------------------------- structs
   type, bind(c) :: wr_error
@@ -628,7 +634,7 @@ module libwr
       type(c_ptr), value :: c
       integer(c_size_t) :: wr_contact_lost_steps
     end function wr_contact_lost_steps
-    ! ---- excitation sources (wr_profile.h); a wr_source * is type(c_ptr)
+    ! ---- excitation sources (wr_source.h); a wr_source * is type(c_ptr)
     function wr_source_flat_create(length, radius, shape, rounded_length, position, err) &
         bind(c, name="wr_source_flat_create")
       import :: c_double, c_int, wr_error, c_ptr
@@ -726,6 +732,116 @@ module libwr
       type(wr_error), intent(out) :: err
       integer(c_int) :: wr_source_flat_profile
     end function wr_source_flat_profile
+
+    ! the table of source kinds (names and texts as type(c_ptr) to C strings)
+    function wr_source_kind_count() bind(c, name="wr_source_kind_count")
+      import :: c_int
+      integer(c_int) :: wr_source_kind_count
+    end function wr_source_kind_count
+
+    function wr_source_kind_name(kind) bind(c, name="wr_source_kind_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: kind
+      type(c_ptr) :: wr_source_kind_name
+    end function wr_source_kind_name
+
+    function wr_source_kind_summary(kind) bind(c, name="wr_source_kind_summary")
+      import :: c_int, c_ptr
+      integer(c_int), value :: kind
+      type(c_ptr) :: wr_source_kind_summary
+    end function wr_source_kind_summary
+
+    function wr_source_kind_lookup(name) bind(c, name="wr_source_kind_lookup")
+      import :: c_char, c_int
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int) :: wr_source_kind_lookup
+    end function wr_source_kind_lookup
+
+    function wr_source_kind_borne(kind) bind(c, name="wr_source_kind_borne")
+      import :: c_int
+      integer(c_int), value :: kind
+      integer(c_int) :: wr_source_kind_borne
+    end function wr_source_kind_borne
+
+    function wr_source_kind_rolled(kind) bind(c, name="wr_source_kind_rolled")
+      import :: c_int
+      integer(c_int), value :: kind
+      integer(c_int) :: wr_source_kind_rolled
+    end function wr_source_kind_rolled
+
+    function wr_source_kind_needs_points(kind) bind(c, name="wr_source_kind_needs_points")
+      import :: c_int
+      integer(c_int), value :: kind
+      integer(c_int) :: wr_source_kind_needs_points
+    end function wr_source_kind_needs_points
+
+    function wr_source_param_count(kind) bind(c, name="wr_source_param_count")
+      import :: c_int
+      integer(c_int), value :: kind
+      integer(c_int) :: wr_source_param_count
+    end function wr_source_param_count
+
+    function wr_source_param_name(kind, i) bind(c, name="wr_source_param_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: kind, i
+      type(c_ptr) :: wr_source_param_name
+    end function wr_source_param_name
+
+    function wr_source_param_unit(kind, i) bind(c, name="wr_source_param_unit")
+      import :: c_int, c_ptr
+      integer(c_int), value :: kind, i
+      type(c_ptr) :: wr_source_param_unit
+    end function wr_source_param_unit
+
+    function wr_source_param_reason(kind, i) bind(c, name="wr_source_param_reason")
+      import :: c_int, c_ptr
+      integer(c_int), value :: kind, i
+      type(c_ptr) :: wr_source_param_reason
+    end function wr_source_param_reason
+
+    function wr_source_param_role(kind, i) bind(c, name="wr_source_param_role")
+      import :: c_int
+      integer(c_int), value :: kind, i
+      integer(c_int) :: wr_source_param_role
+    end function wr_source_param_role
+
+    function wr_source_param_default(kind, i) bind(c, name="wr_source_param_default")
+      import :: c_int, c_double
+      integer(c_int), value :: kind, i
+      real(c_double) :: wr_source_param_default
+    end function wr_source_param_default
+
+    function wr_source_param_range(kind, i, lo, hi, lo_open, hi_open) &
+        bind(c, name="wr_source_param_range")
+      import :: c_int, c_double
+      integer(c_int), value :: kind, i
+      real(c_double), intent(out) :: lo, hi
+      integer(c_int), intent(out) :: lo_open, hi_open
+      integer(c_int) :: wr_source_param_range
+    end function wr_source_param_range
+
+    function wr_source_param_index(kind, name) bind(c, name="wr_source_param_index")
+      import :: c_int, c_char
+      integer(c_int), value :: kind
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int) :: wr_source_param_index
+    end function wr_source_param_index
+
+    ! params: wr_source_param_count(kind) values in table order
+    function wr_source_create(kind, params, err) bind(c, name="wr_source_create")
+      import :: c_int, c_double, c_ptr, wr_error
+      integer(c_int), value :: kind
+      real(c_double), intent(in) :: params(*)
+      type(wr_error), intent(out) :: err
+      type(c_ptr) :: wr_source_create
+    end function wr_source_create
+
+    function wr_source_params(s, params) bind(c, name="wr_source_params")
+      import :: c_ptr, c_double, c_int
+      type(c_ptr), value :: s
+      real(c_double), intent(out) :: params(*)
+      integer(c_int) :: wr_source_params
+    end function wr_source_params
 
     ! wr_train.h: several wheels on one rail; indices i, j count from 0 (C)
     subroutine wr_kernel_set_config_init(cfg) bind(c, name="wr_kernel_set_config_init")

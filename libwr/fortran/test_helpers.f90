@@ -208,7 +208,7 @@ program test_helpers
   want = 0.8_c_double * 2.0_c_double * sqrt(3.0_c_double) * sqrt(cc%wheel_mass / k_h)
   call check(st == WR_OK .and. abs(dt_max / want - 1) < 1e-13_c_double, &
              'wr_contact_dt_limit(NULL kernel) = the rigid-rail formula', dt_max, want)
-  ! 11. an excitation source (wr_profile.h): a 50 mm sharp flat on a 0.46 m
+  ! 11. an excitation source (wr_source.h): a 50 mm sharp flat on a 0.46 m
   ! wheel, sampled twice with add = 1 (sources add): twice the depth at its
   ! centre; the depth is the sagitta R - sqrt(R^2 - L^2/4) (written here with
   ! the cancellation of R - sqrt: good to a few ulps of R, 1e-15)

@@ -31,7 +31,7 @@
  * Every other handle (wr_periodic, ...) must be used by one thread at a
  * time; create one per thread.  The lock cannot cover FFTW planning done
  * outside libwr: an application that itself plans FFTW transforms on other
- * threads while libwr creates or destroys wr_green, wr_profile or
+ * threads while libwr creates or destroys wr_green, wr_roughness_sampler or
  * wr_spectrum handles must call fftw_make_planner_thread_safe() (FFTW >=
  * 3.3.5, libfftw3_threads) or keep the two apart itself.
  */
@@ -51,9 +51,9 @@ extern "C" {
 #endif
 
 #define WR_VERSION_MAJOR 0
-#define WR_VERSION_MINOR 1
+#define WR_VERSION_MINOR 2
 #define WR_VERSION_PATCH 0
-#define WR_VERSION_STRING "0.1.0"
+#define WR_VERSION_STRING "0.2.0"
 
 /** @return the library version string, e.g. "0.1.0" (static storage). */
 WR_API const char *wr_version(void);

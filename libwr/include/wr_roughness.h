@@ -28,13 +28,13 @@
  * realisation carries no new information beyond one period.  Every function
  * that evaluates the profile therefore refuses x < 0 and x >= L with
  * WR_EINVAL and a message naming both.  A sampler of step dx can return at
- * most wr_profile_max_samples() = number of k >= 0 with k dx < L samples
+ * most wr_roughness_sampler_max_samples() = number of k >= 0 with k dx < L samples
  * (3 141 593 for the publication at dx = 2 mm).
  *
  * Exactness.  All phases Omega_ci x + phi_i are formed in double-double
  * arithmetic and reduced modulo 2 pi before sin/cos, so they are accurate to
  * about 1e-16 rad for every x in [0, L) (a plain double product would lose
- * up to 1e-10 rad near x = L).  The FFT synthesis (wr_profile_*) and the
+ * up to 1e-10 rad near x = L).  The FFT synthesis (wr_roughness_sampler_*) and the
  * direct sum (wr_roughness_eval) therefore agree to rounding of the sums,
  * about 1e-14 of the RMS, anywhere in the period.
  *
@@ -46,8 +46,8 @@
  *
  * Threads.  A wr_roughness is immutable after creation and may be shared by
  * any number of threads; functions on it report errors into a caller's
- * wr_error (may be NULL).  A wr_profile (FFT workspace) is used by one
- * thread at a time.  wr_profile_create and wr_profile_destroy call the FFTW
+ * wr_error (may be NULL).  A wr_roughness_sampler (FFT workspace) is used by one
+ * thread at a time.  wr_roughness_sampler_create and wr_roughness_sampler_destroy call the FFTW
  * planner, which is not thread-safe; libwr holds an internal lock around
  * every such call, so they may run concurrently with each other and with
  * any other libwr call (FFTW planning outside libwr: see wr.h).
@@ -160,7 +160,7 @@ WR_API int wr_roughness_components(const wr_roughness *r, size_t first, size_t c
 /** Direct sum r(x[k]) = sum_i r_i sin(Omega_ci x[k] + phi_i) (m) at
  *  arbitrary positions; compensated summation.  This is the slow reference
  *  (N sines per point, about 20 ms per point for the publication's
- *  351 211 components): use wr_profile for grids.  No allocation.
+ *  351 211 components): use wr_roughness_sampler for grids.  No allocation.
  *  @return WR_OK or WR_EINVAL (n = 0, NULL, x not in [0, L)). */
 WR_API int wr_roughness_eval(const wr_roughness *r, size_t n, const double *x, double *out,
                              wr_error *err);
@@ -219,18 +219,19 @@ WR_API size_t wr_iso3095_limit(size_t cap, int *k, double *lambda_m, double *lev
  * output chirps are computed once, in create); memory 16 (2 Nf + B) bytes.
  */
 
-typedef struct wr_profile_config {
+typedef struct wr_roughness_sampler_config {
     double step;  /* grid step dx, m (> 0; default 0.002) */
     size_t block; /* samples per FFT block B; 0 = automatic (Nf = the
                      smallest 7-smooth size >= 2N, B = Nf - N + 1, at most
-                     wr_profile_max_samples).  Set it near the length of
-                     your typical request to make short requests cheaper. */
-} wr_profile_config;
+                     wr_roughness_sampler_max_samples).  Set it near the
+                     length of your typical request to make short requests
+                     cheaper. */
+} wr_roughness_sampler_config;
 
 /** Defaults: step 0.002 m, block 0 (automatic). */
-WR_API void wr_profile_config_init(wr_profile_config *cfg);
+WR_API void wr_roughness_sampler_config_init(wr_roughness_sampler_config *cfg);
 
-typedef struct wr_profile wr_profile;
+typedef struct wr_roughness_sampler wr_roughness_sampler;
 
 /** Create a sampler of `r` on grids of step cfg->step: plans FFTW
  *  (FFTW_ESTIMATE: deterministic, no measurement) and precomputes the
@@ -238,20 +239,21 @@ typedef struct wr_profile wr_profile;
  *  by libwr's internal FFTW lock (see the top of this header).
  *  @return the sampler or NULL with *err filled: WR_EINVAL (step not
  *  positive and finite, L / step >= 2^52, block > 2^26), WR_ENOMEM. */
-WR_API wr_profile *wr_profile_create(const wr_roughness *r, const wr_profile_config *cfg,
-                                     wr_error *err);
+WR_API wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r,
+                                                         const wr_roughness_sampler_config *cfg,
+                                                         wr_error *err);
 /** Destroy a sampler (NULL is accepted).  Destroys its FFTW plans under
  *  the same internal lock as create. */
-WR_API void wr_profile_destroy(wr_profile *p);
+WR_API void wr_roughness_sampler_destroy(wr_roughness_sampler *p);
 /** @return the message of the last error on p ("" if none). */
-WR_API const char *wr_profile_errmsg(const wr_profile *p);
+WR_API const char *wr_roughness_sampler_errmsg(const wr_roughness_sampler *p);
 /** @return the largest sample count: the number of k >= 0 with
  *  k step < L. */
-WR_API size_t wr_profile_max_samples(const wr_profile *p);
+WR_API size_t wr_roughness_sampler_max_samples(const wr_roughness_sampler *p);
 /** @return the block size B actually used. */
-WR_API size_t wr_profile_block(const wr_profile *p);
+WR_API size_t wr_roughness_sampler_block(const wr_roughness_sampler *p);
 /** @return the FFT size Nf. */
-WR_API size_t wr_profile_fft_size(const wr_profile *p);
+WR_API size_t wr_roughness_sampler_fft_size(const wr_roughness_sampler *p);
 
 /** out[k] = r(x0 + k step), k < n (m), exactly (see "Exactness" above):
  *  the positions x0 + k step are formed in double-double, not rounded to
@@ -260,7 +262,24 @@ WR_API size_t wr_profile_fft_size(const wr_profile *p);
  *  No allocation.  @return WR_OK, or WR_EINVAL (n = 0, out NULL, x0 not
  *  finite, x0 < 0, or x0 + (n - 1) step >= L: the message gives L and the
  *  largest sample count). */
-WR_API int wr_profile_sample(wr_profile *p, double x0, size_t n, double *out);
+WR_API int wr_roughness_sampler_sample(wr_roughness_sampler *p, double x0, size_t n, double *out);
+
+/* The sampler's names before 0.2 (wr_profile, which now reads as the
+ * excitation sources of wr_source.h), for source compatibility until 1.0;
+ * the library exports only the new names.  Define WR_NO_OLD_NAMES to drop
+ * them. */
+#ifndef WR_NO_OLD_NAMES
+#define wr_profile_config wr_roughness_sampler_config
+#define wr_profile_config_init wr_roughness_sampler_config_init
+#define wr_profile wr_roughness_sampler
+#define wr_profile_create wr_roughness_sampler_create
+#define wr_profile_destroy wr_roughness_sampler_destroy
+#define wr_profile_errmsg wr_roughness_sampler_errmsg
+#define wr_profile_max_samples wr_roughness_sampler_max_samples
+#define wr_profile_block wr_roughness_sampler_block
+#define wr_profile_fft_size wr_roughness_sampler_fft_size
+#define wr_profile_sample wr_roughness_sampler_sample
+#endif
 
 #ifdef __cplusplus
 }

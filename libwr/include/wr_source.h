@@ -237,7 +237,7 @@ WR_API wr_source *wr_source_dip_create(double depth, double length, double posit
 /** Measured profile: n >= 2 points x[i] (m, finite, strictly increasing),
  *  z[i] (m, finite, positive downward: a dip of the rail, or material
  *  missing from the wheel), `method` a wr_interp_method, `side` a
- *  wr_profile_side, `position` (m): the travel of the point x = 0 (rail:
+ *  wr_source_side, `position` (m): the travel of the point x = 0 (rail:
  *  the profile is sampled at x - position; wheel: the arc point x = 0
  *  reaches the contact at travel position + k 2 pi R), `radius` R (m):
  *  on the wheel its radius (> 0, with x[n-1] < 2 pi R and x[0] >= 0); on

@@ -488,7 +488,7 @@ size_t wr_iso3095_limit(size_t cap, int *k, double *lambda_m, double *level_db)
 /* Exact synthesis on a uniform grid: chirp-z transform with FFTW      */
 /* ------------------------------------------------------------------ */
 
-struct wr_profile {
+struct wr_roughness_sampler {
     const wr_roughness *r;
     double step;
     size_t nb, B, nf, max_samples;
@@ -504,7 +504,7 @@ struct wr_profile {
 #define PROFILE_B_MAX ((size_t)1 << 26)
 #define PROFILE_NF_MAX ((size_t)1 << 30)
 
-void wr_profile_config_init(wr_profile_config *cfg)
+void wr_roughness_sampler_config_init(wr_roughness_sampler_config *cfg)
 {
     if (!cfg)
         return;
@@ -518,9 +518,9 @@ static void cis(double phase, fftw_complex z)
     z[1] = sin(phase);
 }
 
-wr_profile *wr_profile_create(const wr_roughness *r, const wr_profile_config *cfg, wr_error *err)
+wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r, const wr_roughness_sampler_config *cfg, wr_error *err)
 {
-    wr_profile *p;
+    wr_roughness_sampler *p;
     double ratio, kmax, inv;
     size_t B, nf, l, m;
     if (!r || !cfg) {
@@ -537,7 +537,7 @@ wr_profile *wr_profile_create(const wr_roughness *r, const wr_profile_config *cf
                 cfg->step, ratio);
         return NULL;
     }
-    /* Largest k with k step < L, in the arithmetic wr_profile_sample uses. */
+    /* Largest k with k step < L, in the arithmetic wr_roughness_sampler_sample uses. */
     kmax = ceil(ratio) - 1.0;
     if (kmax < 0)
         kmax = 0;
@@ -583,7 +583,7 @@ wr_profile *wr_profile_create(const wr_roughness *r, const wr_profile_config *cf
         wr__fftw_unlock();
     }
     if (!p->fwd || !p->bwd) {
-        wr_profile_destroy(p);
+        wr_roughness_sampler_destroy(p);
         wr__err(err, WR_ENOMEM, "out of memory for an FFT of size %zu (%zu components, block "
                 "%zu)", nf, r->n, B);
         return NULL;
@@ -617,7 +617,7 @@ wr_profile *wr_profile_create(const wr_roughness *r, const wr_profile_config *cf
     return p;
 }
 
-void wr_profile_destroy(wr_profile *p)
+void wr_roughness_sampler_destroy(wr_roughness_sampler *p)
 {
     if (!p)
         return;
@@ -633,12 +633,12 @@ void wr_profile_destroy(wr_profile *p)
     free(p);
 }
 
-const char *wr_profile_errmsg(const wr_profile *p) { return p ? p->errmsg : ""; }
-size_t wr_profile_max_samples(const wr_profile *p) { return p ? p->max_samples : 0; }
-size_t wr_profile_block(const wr_profile *p) { return p ? p->B : 0; }
-size_t wr_profile_fft_size(const wr_profile *p) { return p ? p->nf : 0; }
+const char *wr_roughness_sampler_errmsg(const wr_roughness_sampler *p) { return p ? p->errmsg : ""; }
+size_t wr_roughness_sampler_max_samples(const wr_roughness_sampler *p) { return p ? p->max_samples : 0; }
+size_t wr_roughness_sampler_block(const wr_roughness_sampler *p) { return p ? p->B : 0; }
+size_t wr_roughness_sampler_fft_size(const wr_roughness_sampler *p) { return p ? p->nf : 0; }
 
-int wr_profile_sample(wr_profile *p, double x0, size_t n, double *out)
+int wr_roughness_sampler_sample(wr_roughness_sampler *p, double x0, size_t n, double *out)
 {
     const wr_roughness *r;
     size_t s0, j, m;

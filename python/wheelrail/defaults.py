@@ -38,5 +38,5 @@ GRID = config("wr_grid_config")
 CONTACT = config("wr_contact_config")
 #: wr_roughness_config_init: the publication's roughness PSD, range and seed.
 ROUGHNESS = config("wr_roughness_config")
-#: wr_profile_config_init: the roughness sampling step (m) and block.
-PROFILE = config("wr_profile_config")
+#: wr_roughness_sampler_config_init: the roughness sampling step (m) and block.
+PROFILE = config("wr_roughness_sampler_config")

@@ -54,7 +54,7 @@ class RoughnessConfig:
 
 
 _R = RoughnessConfig()
-_STEP, _BLOCK = defaults.PROFILE["step"], defaults.PROFILE["block"]  # wr_profile_config_init
+_STEP, _BLOCK = defaults.PROFILE["step"], defaults.PROFILE["block"]  # wr_roughness_sampler_config_init
 
 
 class Roughness(NativeObject):
@@ -299,7 +299,7 @@ def _uniform(x):
 
 
 class Profile(NativeObject):
-    """FFT sampler of a Roughness on grids of one step (libwr wr_profile).
+    """FFT sampler of a Roughness on grids of one step (libwr wr_roughness_sampler).
 
     ``sample(x0, n)`` returns r(x0 + k step), k < n.  Creation plans FFTW
     (libwr serialises FFTW planning itself); ``close()`` frees it early.
@@ -311,18 +311,18 @@ class Profile(NativeObject):
         step = checks.number(step, "step", positive=True, unit="m")
         block = checks.integer(block, "block (0 = automatic)", minimum=0, maximum=2**62)
         self.roughness = roughness
-        cfg = ffi.new("wr_profile_config *")
-        lib.wr_profile_config_init(cfg)
+        cfg = ffi.new("wr_roughness_sampler_config *")
+        lib.wr_roughness_sampler_config_init(cfg)
         cfg.step = step
         cfg.block = block
         err = new_error()
         with roughness._native.use() as r:
-            h = lib.wr_profile_create(r, cfg, err)
+            h = lib.wr_roughness_sampler_create(r, cfg, err)
         if h == ffi.NULL:
             check_error(err.status or lib.WR_EINVAL, err)
         # libwr: the roughness must outlive the sampler
-        self._own(h, lib.wr_profile_destroy, "profile sampler", exclusive=True,
-                  errmsg=errmsg_of(lib.wr_profile_errmsg), depends=(roughness._native,))
+        self._own(h, lib.wr_roughness_sampler_destroy, "profile sampler", exclusive=True,
+                  errmsg=errmsg_of(lib.wr_roughness_sampler_errmsg), depends=(roughness._native,))
         self.step = step
 
     def _query(self, fn):
@@ -331,15 +331,15 @@ class Profile(NativeObject):
 
     @property
     def max_samples(self) -> int:
-        return self._query(lib.wr_profile_max_samples)
+        return self._query(lib.wr_roughness_sampler_max_samples)
 
     @property
     def block(self) -> int:
-        return self._query(lib.wr_profile_block)
+        return self._query(lib.wr_roughness_sampler_block)
 
     @property
     def fft_size(self) -> int:
-        return self._query(lib.wr_profile_fft_size)
+        return self._query(lib.wr_roughness_sampler_fft_size)
 
     def grid(self, x0, n):
         """The positions x0 + k step (m) of sample(x0, n), rounded to double."""
@@ -354,7 +354,7 @@ class Profile(NativeObject):
                            f"in the realisation's period {self.roughness.period:g} m")
         require(16 * n, f"a roughness profile of n = {n} samples")  # the result and a copy
         out = np.empty(n)
-        self._native.call(lib.wr_profile_sample, x0, n, dptr_out(out))
+        self._native.call(lib.wr_roughness_sampler_sample, x0, n, dptr_out(out))
         return out
 
 

@@ -236,21 +236,21 @@ static void test_bins(void)
 static void test_fft_vs_direct(void)
 {
     wr_roughness_config c;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_error e;
     wr_roughness *r;
-    wr_profile *p, *pb;
+    wr_roughness_sampler *p, *pb;
     size_t n = 1500, k;
     double *o1, *o2, *x, *d, x0 = 0.0371, rms, worst1 = 0, worst2 = 0, worst3 = 0;
     reduced_config(&c);
     r = wr_roughness_create(&c, &e);
-    wr_profile_config_init(&pc);
-    p = wr_profile_create(r, &pc, &e);
+    wr_roughness_sampler_config_init(&pc);
+    p = wr_roughness_sampler_create(r, &pc, &e);
     pc.block = 97; /* forces 16 blocks */
-    pb = wr_profile_create(r, &pc, &e);
+    pb = wr_roughness_sampler_create(r, &pc, &e);
     wrt_check(r && p && pb, "synthesis: created (auto block %zu, FFT %zu; block 97, FFT %zu)",
-              p ? wr_profile_block(p) : 0, p ? wr_profile_fft_size(p) : 0,
-              pb ? wr_profile_fft_size(pb) : 0);
+              p ? wr_roughness_sampler_block(p) : 0, p ? wr_roughness_sampler_fft_size(p) : 0,
+              pb ? wr_roughness_sampler_fft_size(pb) : 0);
     if (!r || !p || !pb)
         return;
     rms = wr_roughness_rms(r);
@@ -258,7 +258,7 @@ static void test_fft_vs_direct(void)
     o2 = malloc(n * sizeof *o2);
     x = malloc(n * sizeof *x);
     d = malloc(n * sizeof *d);
-    wrt_check(wr_profile_sample(p, x0, n, o1) == WR_OK && wr_profile_sample(pb, x0, n, o2) == WR_OK,
+    wrt_check(wr_roughness_sampler_sample(p, x0, n, o1) == WR_OK && wr_roughness_sampler_sample(pb, x0, n, o2) == WR_OK,
               "synthesis: 1500 samples at 2 mm from x0 = 0.0371 m");
     for (k = 0; k < n; k++)
         x[k] = x0 + (double)k * pc.step;
@@ -275,15 +275,15 @@ static void test_fft_vs_direct(void)
               worst2);
     wrt_check(worst3 <= 1e-12, "synthesis: wr_roughness_eval = plain direct sum, max err %.2g RMS",
               worst3);
-    wr_profile_destroy(pb);
-    wr_profile_destroy(p);
+    wr_roughness_sampler_destroy(pb);
+    wr_roughness_sampler_destroy(p);
 
     /* Far end of the period (L = 62.8 m), dyadic step so positions are exact. */
     pc.step = 1.0 / 512;
     pc.block = 0;
-    p = wr_profile_create(r, &pc, &e);
+    p = wr_roughness_sampler_create(r, &pc, &e);
     x0 = floor((wr_roughness_period(r) - (double)n * pc.step) / pc.step) * pc.step;
-    wr_profile_sample(p, x0, n, o1);
+    wr_roughness_sampler_sample(p, x0, n, o1);
     for (k = 0; k < n; k++)
         x[k] = x0 + (double)k * pc.step; /* exact */
     wr_roughness_eval(r, n, x, d, &e);
@@ -292,9 +292,9 @@ static void test_fft_vs_direct(void)
         worst1 = fmax(worst1, fabs(o1[k] - d[k]) / rms);
     wrt_check(worst1 <= 1e-12,
               "synthesis: last 1500 samples before L: FFT = direct (double-double), %.2g RMS", worst1);
-    wrt_check(wr_profile_max_samples(p) == (size_t)ceil(wr_roughness_period(r) * 512),
-              "synthesis: max samples = ceil(L / step) = %zu", wr_profile_max_samples(p));
-    wr_profile_destroy(p);
+    wrt_check(wr_roughness_sampler_max_samples(p) == (size_t)ceil(wr_roughness_period(r) * 512),
+              "synthesis: max samples = ceil(L / step) = %zu", wr_roughness_sampler_max_samples(p));
+    wr_roughness_sampler_destroy(p);
     free(o1);
     free(o2);
     free(x);
@@ -307,23 +307,23 @@ static void test_paper_synthesis(void)
     /* Paper size, 351 211 components: FFT vs wr_roughness_eval at 12 points
      * near the start (0.1 s) and vs the plain sum at 3 of them. */
     wr_roughness_config c;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_error e;
     wr_roughness *r;
-    wr_profile *p;
+    wr_roughness_sampler *p;
     size_t n = 1000, k, idx[12];
     double out[1000], x[12], d[12], worst = 0, worst_plain = 0, rms;
     wr_roughness_config_init(&c);
     r = wr_roughness_create(&c, &e);
-    wr_profile_config_init(&pc);
+    wr_roughness_sampler_config_init(&pc);
     pc.block = n;
-    p = wr_profile_create(r, &pc, &e);
+    p = wr_roughness_sampler_create(r, &pc, &e);
     if (!r || !p) {
         wrt_check(0, "paper synthesis: create failed: %s", e.message);
         return;
     }
     rms = wr_roughness_rms(r);
-    wrt_check(wr_profile_sample(p, 0.0, n, out) == WR_OK, "paper synthesis: 1000 samples at 2 mm");
+    wrt_check(wr_roughness_sampler_sample(p, 0.0, n, out) == WR_OK, "paper synthesis: 1000 samples at 2 mm");
     for (k = 0; k < 12; k++) {
         idx[k] = (k * 83) % n;
         x[k] = (double)idx[k] * pc.step;
@@ -336,10 +336,10 @@ static void test_paper_synthesis(void)
     wrt_check(worst <= 1e-12, "paper synthesis: FFT = direct (double-double) to %.2g RMS", worst);
     wrt_check(worst_plain <= 1e-12, "paper synthesis: FFT = plain direct sum to %.2g RMS",
               worst_plain);
-    wrt_check(wr_profile_max_samples(p) == 3141593,
+    wrt_check(wr_roughness_sampler_max_samples(p) == 3141593,
               "paper synthesis: at most %zu samples of 2 mm (ceil(6283.185 / 0.002) = 3141593)",
-              wr_profile_max_samples(p));
-    wr_profile_destroy(p);
+              wr_roughness_sampler_max_samples(p));
+    wr_roughness_sampler_destroy(p);
     wr_roughness_destroy(r);
 }
 
@@ -349,10 +349,10 @@ static void test_full_period_stats(void)
      * below pi / dx: the N samples of one period are orthogonal, so the
      * sample mean square equals sum r_i^2 / 2 exactly. */
     wr_roughness_config c;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_error e;
     wr_roughness *r;
-    wr_profile *p;
+    wr_roughness_sampler *p;
     size_t N = 4096, k;
     double *o, mean, rms, m2 = 0, m1 = 0;
     wr_roughness_config_init(&c);
@@ -361,15 +361,15 @@ static void test_full_period_stats(void)
     c.omega_max = c.omega_min + 2000 * c.d_omega;
     c.seed = 77;
     r = wr_roughness_create(&c, &e);
-    wr_profile_config_init(&pc);
+    wr_roughness_sampler_config_init(&pc);
     pc.step = 0.01;
-    p = wr_profile_create(r, &pc, &e);
+    p = wr_roughness_sampler_create(r, &pc, &e);
     if (!r || !p) {
         wrt_check(0, "full period: create failed: %s", e.message);
         return;
     }
     o = malloc(N * sizeof *o);
-    wr_profile_sample(p, 0.0, N, o);
+    wr_roughness_sampler_sample(p, 0.0, N, o);
     wr_roughness_sample_stats(N, o, &mean, &rms, &e);
     wrt_rel(rms, wr_roughness_rms(r), 1e-10, "full period: sample RMS = theoretical RMS");
     for (k = 0; k < N; k++) {
@@ -379,17 +379,17 @@ static void test_full_period_stats(void)
     wrt_rel(mean, m1 / N, 1e-10, "sample_stats: mean = sum / n");
     wrt_rel(rms, sqrt(m2 / N), 1e-14, "sample_stats: rms = sqrt(sum x^2 / n)");
     free(o);
-    wr_profile_destroy(p);
+    wr_roughness_sampler_destroy(p);
     wr_roughness_destroy(r);
 }
 
 static void test_reproducible(void)
 {
     wr_roughness_config c;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_error e;
     wr_roughness *r1, *r2, *r3;
-    wr_profile *p1, *p2, *p3;
+    wr_roughness_sampler *p1, *p2, *p3;
     size_t n, m = 3000;
     double *ph1, *ph2, *o1, *o2, *o3, phi0;
     wr_rng g;
@@ -410,23 +410,23 @@ static void test_reproducible(void)
               "seed: phi_1 = 2 pi * first uniform of the seed");
     wr_roughness_components(r3, 0, n, NULL, NULL, ph2, &e);
     wrt_check(memcmp(ph1, ph2, n * sizeof *ph1) != 0, "seed: another seed, other phases");
-    wr_profile_config_init(&pc);
-    p1 = wr_profile_create(r1, &pc, &e);
-    p2 = wr_profile_create(r2, &pc, &e);
-    p3 = wr_profile_create(r3, &pc, &e);
+    wr_roughness_sampler_config_init(&pc);
+    p1 = wr_roughness_sampler_create(r1, &pc, &e);
+    p2 = wr_roughness_sampler_create(r2, &pc, &e);
+    p3 = wr_roughness_sampler_create(r3, &pc, &e);
     o1 = malloc(m * sizeof *o1);
     o2 = malloc(m * sizeof *o2);
     o3 = malloc(m * sizeof *o3);
-    wr_profile_sample(p1, 1.5, m, o1);
-    wr_profile_sample(p2, 1.5, m, o2);
-    wr_profile_sample(p3, 1.5, m, o3);
+    wr_roughness_sampler_sample(p1, 1.5, m, o1);
+    wr_roughness_sampler_sample(p2, 1.5, m, o2);
+    wr_roughness_sampler_sample(p3, 1.5, m, o3);
     wrt_check(memcmp(o1, o2, m * sizeof *o1) == 0, "seed: same seed, bit-identical profiles");
-    wr_profile_sample(p1, 1.5, m, o2);
+    wr_roughness_sampler_sample(p1, 1.5, m, o2);
     wrt_check(memcmp(o1, o2, m * sizeof *o1) == 0, "seed: repeated call, bit-identical profile");
     wrt_check(memcmp(o1, o3, m * sizeof *o1) != 0, "seed: another seed, another profile");
-    wr_profile_destroy(p1);
-    wr_profile_destroy(p2);
-    wr_profile_destroy(p3);
+    wr_roughness_sampler_destroy(p1);
+    wr_roughness_sampler_destroy(p2);
+    wr_roughness_sampler_destroy(p3);
     wr_roughness_destroy(r1);
     wr_roughness_destroy(r2);
     wr_roughness_destroy(r3);
@@ -546,7 +546,7 @@ static void refuses_degenerate_spectra(void)
               "error: PSD underflow refused: %s", e.message);
     wrt_check(wr_roughness_config_check(NULL, &e) == WR_EINVAL, "error: NULL config refused");
     wr_roughness_destroy(NULL);
-    wr_profile_destroy(NULL);
+    wr_roughness_sampler_destroy(NULL);
 }
 
 static wr_roughness *reduced_roughness(void)
@@ -634,19 +634,19 @@ static void refuses_bad_bands_and_series(void)
 static void refuses_bad_profile_config(void)
 {
     wr_roughness *r = reduced_roughness();
-    wr_profile_config pc;
-    wr_profile *p;
+    wr_roughness_sampler_config pc;
+    wr_roughness_sampler *p;
     wr_error e;
 
-    wr_profile_config_init(&pc);
+    wr_roughness_sampler_config_init(&pc);
 #define BAD_PROFILE(field, value, needle)                                                         \
     do {                                                                                          \
-        wr_profile_config q = pc;                                                                 \
+        wr_roughness_sampler_config q = pc;                                                                 \
         q.field = (value);                                                                        \
-        p = wr_profile_create(r, &q, &e);                                                         \
+        p = wr_roughness_sampler_create(r, &q, &e);                                                         \
         wrt_check(p == NULL && wrt_refused(e.status, WR_EINVAL, &e, needle),                      \
                   "error: profile " #field " = " #value " refused: %s", e.message);              \
-        wr_profile_destroy(p);                                                                    \
+        wr_roughness_sampler_destroy(p);                                                                    \
     } while (0)
     BAD_PROFILE(step, 0.0, "step");
     BAD_PROFILE(step, -0.002, "step");
@@ -663,36 +663,36 @@ static void refuses_bad_profile_config(void)
 static void refuses_bad_profile_samples(void)
 {
     wr_roughness *r = reduced_roughness();
-    wr_profile_config pc;
-    wr_profile *p;
+    wr_roughness_sampler_config pc;
+    wr_roughness_sampler *p;
     wr_error e;
     double L = wr_roughness_period(r), out[4];
     size_t nmax;
     double *big;
 
-    wr_profile_config_init(&pc);
-    p = wr_profile_create(r, &pc, &e);
-    nmax = wr_profile_max_samples(p);
+    wr_roughness_sampler_config_init(&pc);
+    p = wr_roughness_sampler_create(r, &pc, &e);
+    nmax = wr_roughness_sampler_max_samples(p);
     big = malloc((nmax + 1) * sizeof *big);
-    wrt_check(wr_profile_sample(p, 0.0, 0, out) == WR_EINVAL &&
-                  strstr(wr_profile_errmsg(p), "n = 0"),
-              "error: sample of zero samples refused: %s", wr_profile_errmsg(p));
-    wrt_check(wr_profile_sample(p, -0.001, 2, out) == WR_EINVAL &&
-                  strstr(wr_profile_errmsg(p), "x0"),
-              "error: sample from x0 < 0 refused: %s", wr_profile_errmsg(p));
-    wrt_check(wr_profile_sample(p, NAN, 2, out) == WR_EINVAL, "error: sample from NaN refused");
-    wrt_check(wr_profile_sample(p, INFINITY, 2, out) == WR_EINVAL,
+    wrt_check(wr_roughness_sampler_sample(p, 0.0, 0, out) == WR_EINVAL &&
+                  strstr(wr_roughness_sampler_errmsg(p), "n = 0"),
+              "error: sample of zero samples refused: %s", wr_roughness_sampler_errmsg(p));
+    wrt_check(wr_roughness_sampler_sample(p, -0.001, 2, out) == WR_EINVAL &&
+                  strstr(wr_roughness_sampler_errmsg(p), "x0"),
+              "error: sample from x0 < 0 refused: %s", wr_roughness_sampler_errmsg(p));
+    wrt_check(wr_roughness_sampler_sample(p, NAN, 2, out) == WR_EINVAL, "error: sample from NaN refused");
+    wrt_check(wr_roughness_sampler_sample(p, INFINITY, 2, out) == WR_EINVAL,
               "error: sample from inf refused");
-    wrt_check(wr_profile_sample(p, L - 0.001, 2, out) == WR_EINVAL &&
-                  strstr(wr_profile_errmsg(p), "period"),
-              "error: sample beyond the period refused: %s", wr_profile_errmsg(p));
-    wrt_check(wr_profile_sample(p, 0.0, nmax + 1, big) == WR_EINVAL,
+    wrt_check(wr_roughness_sampler_sample(p, L - 0.001, 2, out) == WR_EINVAL &&
+                  strstr(wr_roughness_sampler_errmsg(p), "period"),
+              "error: sample beyond the period refused: %s", wr_roughness_sampler_errmsg(p));
+    wrt_check(wr_roughness_sampler_sample(p, 0.0, nmax + 1, big) == WR_EINVAL,
               "error: max_samples + 1 = %zu samples refused", nmax + 1);
-    wrt_check(wr_profile_sample(p, 0.0, nmax, big) == WR_OK && wr_profile_errmsg(p)[0] == 0,
+    wrt_check(wr_roughness_sampler_sample(p, 0.0, nmax, big) == WR_OK && wr_roughness_sampler_errmsg(p)[0] == 0,
               "profile: exactly max_samples = %zu samples accepted", nmax);
-    wrt_check(wr_profile_sample(p, 0.0, 2, NULL) == WR_EINVAL, "error: NULL output refused");
+    wrt_check(wr_roughness_sampler_sample(p, 0.0, 2, NULL) == WR_EINVAL, "error: NULL output refused");
     free(big);
-    wr_profile_destroy(p);
+    wr_roughness_sampler_destroy(p);
     wr_roughness_destroy(r);
 }
 

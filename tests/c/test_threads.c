@@ -2,7 +2,7 @@
  * gives bit for bit the single-thread results (a receptance sweep with
  * wr_periodic; a roughness profile synthesis and a kernel build), kernel
  * tables do not depend on the worker count, and FFTW-using handles
- * (wr_green, wr_profile, wr_spectrum) may be created and destroyed
+ * (wr_green, wr_roughness_sampler, wr_spectrum) may be created and destroyed
  * concurrently (libwr serialises FFTW's planner).  Built with ASan in
  * `make test-asan`, a planner race would show as a crash or a report.
  * The second job ends with a contact run on its kernel and profile, so a
@@ -56,10 +56,10 @@ static void *run_synth(void *arg)
 {
     synth_job *j = arg;
     wr_roughness_config rc;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_kernel_config kc;
     wr_roughness *r;
-    wr_profile *pr = NULL;
+    wr_roughness_sampler *pr = NULL;
     wr_kernel *k = NULL;
     int P, M;
     wr_roughness_config_init(&rc);
@@ -68,12 +68,12 @@ static void *run_synth(void *arg)
     rc.d_omega = 0.05;
     rc.seed = 20250918;
     r = wr_roughness_create(&rc, NULL);
-    wr_profile_config_init(&pc);
+    wr_roughness_sampler_config_init(&pc);
     pc.block = 4096;
     if (r)
-        pr = wr_profile_create(r, &pc, NULL);
-    j->status = pr ? wr_profile_sample(pr, 12.5, NS, j->profile) : -100;
-    wr_profile_destroy(pr);
+        pr = wr_roughness_sampler_create(r, &pc, NULL);
+    j->status = pr ? wr_roughness_sampler_sample(pr, 12.5, NS, j->profile) : -100;
+    wr_roughness_sampler_destroy(pr);
     wr_roughness_destroy(r);
     wr_kernel_config_init(&kc);
     kc.memory = 0.01;
@@ -221,15 +221,15 @@ static void *run_churn(void *arg)
             wr_green_destroy(gr);
         }
         if (i % 4 == 1) {
-            wr_profile_config pc;
-            wr_profile *p;
+            wr_roughness_sampler_config pc;
+            wr_roughness_sampler *p;
             double r[16];
-            wr_profile_config_init(&pc);
+            wr_roughness_sampler_config_init(&pc);
             pc.block = 100 + (size_t)(i % 7) * 13;
-            p = wr_profile_create(j->rough, &pc, NULL);
-            if (!p || wr_profile_sample(p, 1.0, 16, r) || !isfinite(r[0]))
+            p = wr_roughness_sampler_create(j->rough, &pc, NULL);
+            if (!p || wr_roughness_sampler_sample(p, 1.0, 16, r) || !isfinite(r[0]))
                 j->bad++;
-            wr_profile_destroy(p);
+            wr_roughness_sampler_destroy(p);
         }
     }
     return NULL;
@@ -261,7 +261,7 @@ static void concurrent_create_destroy(void)
         bad += jobs[i].bad;
     }
     wrt_check(started == 3 && bad == 0,
-              "3 threads creating/destroying wr_spectrum, wr_green, wr_profile concurrently: "
+              "3 threads creating/destroying wr_spectrum, wr_green, wr_roughness_sampler concurrently: "
               "%d bad results", bad);
     wr_roughness_destroy(r);
     wr_track_destroy(t);

@@ -45,7 +45,7 @@ static void null_tolerant(void)
     wr_grid_config_init(NULL);
     wr_kernel_config_init(NULL);
     wr_roughness_config_init(NULL);
-    wr_profile_config_init(NULL);
+    wr_roughness_sampler_config_init(NULL);
     wr_finite_config_init(NULL);
     wr_track_get_config(NULL, &c);
     wr_kernel_get_config(NULL, &kc);
@@ -77,7 +77,7 @@ static void null_tolerant(void)
                       !wr_green_create(NULL, NULL, &e) && wrt_has(&e, "track") &&
                       !wr_kernel_create(NULL, NULL, &e) && wrt_has(&e, "track") &&
                       !wr_roughness_create(NULL, &e) && wrt_has(&e, "cfg") &&
-                      !wr_profile_create(NULL, NULL, &e) && !wr_finite_create(NULL, &e) &&
+                      !wr_roughness_sampler_create(NULL, NULL, &e) && !wr_finite_create(NULL, &e) &&
                       wrt_has(&e, "cfg"),
                   "constructors refuse NULL arguments with a message (%s)", e.message);
     }
@@ -86,11 +86,11 @@ static void null_tolerant(void)
     wr_green_destroy(NULL);
     wr_kernel_destroy(NULL);
     wr_roughness_destroy(NULL);
-    wr_profile_destroy(NULL);
+    wr_roughness_sampler_destroy(NULL);
     wr_spectrum_destroy(NULL);
     wr_finite_destroy(NULL);
     wrt_check(strcmp(wr_periodic_errmsg(NULL), "") == 0 && strcmp(wr_green_errmsg(NULL), "") == 0 &&
-                  strcmp(wr_profile_errmsg(NULL), "") == 0 &&
+                  strcmp(wr_roughness_sampler_errmsg(NULL), "") == 0 &&
                   strcmp(wr_spectrum_errmsg(NULL), "") == 0 &&
                   strcmp(wr_finite_errmsg(NULL), "") == 0,
               "destroy(NULL) is a no-op; errmsg(NULL) is \"\"");

@@ -231,10 +231,10 @@ static void case_references(src *s)
 static void case_roughness(src *s)
 {
     wr_roughness_config c;
-    wr_profile_config pc;
+    wr_roughness_sampler_config pc;
     wr_error e;
     wr_roughness *r;
-    wr_profile *p;
+    wr_roughness_sampler *p;
     double q, x[3], out[64], out2[64], om[3];
     int st, kf, kl;
     size_t n, i;
@@ -275,18 +275,18 @@ static void case_roughness(src *s)
     if ((long)kl - (long)kf < 64) /* outputs hold 64 bands */
         checked(wr_roughness_band_levels(r, kf, kl, out, out2, &e), &e);
     checked(wr_roughness_sample_stats(cnt(s, 3), x, out, NULL, &e), &e);
-    wr_profile_config_init(&pc);
+    wr_roughness_sampler_config_init(&pc);
     pc.step = num(s, 0.002);
     pc.block = (u8(s) & 1) ? (size_t)pick(s, 0, 64) : (size_t)raw64(s);
     if (!(wr_roughness_period(r) / pc.step <= 1e9) && pc.block == 0)
         pc.block = 16; /* an automatic block is sized by L/step: bound it */
     p = (pc.block <= 4096 || pc.block > ((size_t)1 << 26) || !(pc.step > 0))
-            ? made(wr_profile_create(r, &pc, &e), &e)
+            ? made(wr_roughness_sampler_create(r, &pc, &e), &e)
             : NULL;
     if (p) {
-        CHECK(known(wr_profile_sample(p, num(s, 0.5), cnt(s, 64), out)));
-        check_msg(wr_profile_errmsg(p));
-        wr_profile_destroy(p);
+        CHECK(known(wr_roughness_sampler_sample(p, num(s, 0.5), cnt(s, 64), out)));
+        check_msg(wr_roughness_sampler_errmsg(p));
+        wr_roughness_sampler_destroy(p);
     }
     (void)n;
     wr_roughness_destroy(r);

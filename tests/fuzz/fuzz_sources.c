@@ -1,5 +1,5 @@
 /* fuzz_sources.c — libFuzzer harness over the excitation sources of
- * wr_profile.h: every constructor with decoded arguments (fuzz_decode.h),
+ * wr_source.h: every constructor with decoded arguments (fuzz_decode.h),
  * then sampling, queries and the flat profile on what it returns.
  *
  * Oracles besides the sanitizers: a constructor either refuses with a

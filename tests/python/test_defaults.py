@@ -29,7 +29,7 @@ def test_python_defaults_are_the_c_defaults():
 
 
 def test_config_reads_any_c_init_function():
-    assert defaults.config("wr_profile_config")["step"] == 0.002
+    assert defaults.config("wr_roughness_sampler_config")["step"] == 0.002
     assert defaults.config("wr_grid_config") == defaults.GRID
     assert defaults.config("wr_kernel_config") is not defaults.KERNEL  # a new dict each time
 

@@ -44,19 +44,19 @@ int wr_roughness_sample_stats(size_t n, const double *x, double *mean, double *r
                               wr_error *err);
 size_t wr_iso3095_limit(size_t cap, int *k, double *lambda_m, double *level_db);
 
-typedef struct wr_profile_config {
+typedef struct wr_roughness_sampler_config {
     double step;
     size_t block;
-} wr_profile_config;
+} wr_roughness_sampler_config;
 
-void wr_profile_config_init(wr_profile_config *cfg);
+void wr_roughness_sampler_config_init(wr_roughness_sampler_config *cfg);
 
-typedef struct wr_profile wr_profile;
-wr_profile *wr_profile_create(const wr_roughness *r, const wr_profile_config *cfg,
+typedef struct wr_roughness_sampler wr_roughness_sampler;
+wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r, const wr_roughness_sampler_config *cfg,
                               wr_error *err);
-void wr_profile_destroy(wr_profile *p);
-const char *wr_profile_errmsg(const wr_profile *p);
-size_t wr_profile_max_samples(const wr_profile *p);
-size_t wr_profile_block(const wr_profile *p);
-size_t wr_profile_fft_size(const wr_profile *p);
-int wr_profile_sample(wr_profile *p, double x0, size_t n, double *out);
+void wr_roughness_sampler_destroy(wr_roughness_sampler *p);
+const char *wr_roughness_sampler_errmsg(const wr_roughness_sampler *p);
+size_t wr_roughness_sampler_max_samples(const wr_roughness_sampler *p);
+size_t wr_roughness_sampler_block(const wr_roughness_sampler *p);
+size_t wr_roughness_sampler_fft_size(const wr_roughness_sampler *p);
+int wr_roughness_sampler_sample(wr_roughness_sampler *p, double x0, size_t n, double *out);
