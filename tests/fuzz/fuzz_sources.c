@@ -1,5 +1,6 @@
 /* fuzz_sources.c — libFuzzer harness over the excitation sources of
- * wr_source.h: every constructor with decoded arguments (fuzz_decode.h),
+ * wr_source.h: every constructor (and wr_source_create of every kind of the
+ * table) with decoded arguments (fuzz_decode.h),
  * then sampling, queries and the flat profile on what it returns.
  *
  * Oracles besides the sanitizers: a constructor either refuses with a
@@ -24,7 +25,8 @@ static wr_source *make(src *s, wr_error *e)
 {
     double x[N_MAX], z[N_MAX];
     size_t n, i;
-    switch (u8(s) % 5) {
+    int kind;
+    switch (u8(s) % 6) {
     case 0:
         return wr_source_flat_create(num(s, 0.05), num(s, 0.46), (int)pick(s, 0, 1), num(s, 0.1),
                                      num(s, 1.0), e);
@@ -36,6 +38,15 @@ static wr_source *make(src *s, wr_error *e)
     case 3:
         return wr_source_dip_create(num(s, 1e-4), num(s, 0.04), num(s, 1.0),
                                     (u8(s) & 1) ? num(s, 0.46) : 0.0, e);
+    case 5: /* any kind of the table through wr_source_create, around its defaults */
+        kind = (int)pick(s, 0, wr_source_kind_count() - 1);
+        for (i = 0; i < (size_t)wr_source_param_count(kind) && i < N_MAX; i++) {
+            double lo, hi, d = wr_source_param_default(kind, (int)i);
+            int lo_open, hi_open;
+            wr_source_param_range(kind, (int)i, &lo, &hi, &lo_open, &hi_open);
+            x[i] = num(s, isnan(d) ? (lo > 0 ? sqrt(lo * hi) : 0.1 * hi) : d);
+        }
+        return wr_source_create(kind, x, e);
     default:
         n = cnt(s, N_MAX);
         for (i = 0; i < n; i++) {
