@@ -68,18 +68,10 @@
  *   A rail profile with radius R > 0 is rolled over (exactly, as a
  *   polyline: linear interpolation only), with its level 0 outside.
  *
- *   Rail corrugation: a patch of N whole wavelengths lambda of amplitude a
- *   starting at the position, z(u) = a sin(2 pi u / lambda) for
- *   0 <= u <= N lambda (zero mean, continuous at both ends), 0 outside;
- *   with radius R > 0 the wheel-centre path over it (as for the dip): the
- *   wheel bridges the troughs of wavelengths whose curvature a (2 pi /
- *   lambda)^2 exceeds 1/R, the geometric contact filter.
- *
- *   Polygonal wheel (out-of-roundness of order n): the wheel's radius is
- *   R - a cos(n theta), so the input is z(u) = a cos(n u / R) with u the
- *   travel from the position, recurring every 2 pi R; to first order in
- *   a (the outline's support function; the neglected term is about
- *   a n^2 / (2R) of a, kept within 5 % by the limit a n^2 <= 0.1 R).
+ *   The kinds after these five (rail corrugation, polygonal wheels, ...)
+ *   are described by their table entries, their files
+ *   libwr/src/source_<kind>.c and docs/defects.md; make them with
+ *   wr_source_create (wr_source_kind_lookup gives their index).
  *
  * Limits: every parameter has physical limits beside the numerical ones
  * (a flat of at least 1 mm, a dip at most 50 mm deep, a wheel radius of
@@ -202,40 +194,47 @@ WR_API wr_source *wr_source_create(int kind, const double *params, wr_error *err
  *  into params.  @return WR_OK or WR_EINVAL (NULL). */
 WR_API int wr_source_params(const wr_source *s, double *params);
 
-/* ------------------------------------------- constructors of each kind */
+/* ------------------------------------------- constructors of each kind
+ * wr_source_create of the kind with the arguments in table order; the
+ * limits below are the table's (source_kinds.c states why). */
 
-/** Wheel flat of length L = `length` (m, 0 < L < 2 radius) on a wheel of
- *  `radius` R (m, > 0); `shape` WR_FLAT_SHARP or WR_FLAT_ROUNDED;
- *  rounded_length L_r (m; rounded flats only, 0 < L_r < 2 pi R; ignored for
- *  sharp flats); `position` (m, finite): the travel at which the centre of
+/** Wheel flat of length L = `length` (m, 1 mm .. 0.3 m, L < 2 radius) on
+ *  a wheel of `radius` R (m, 0.1 .. 1.5); `shape` WR_FLAT_SHARP or
+ *  WR_FLAT_ROUNDED; rounded_length L_r (m; rounded flats only: 1 mm <= L_r
+ *  < 2 pi R and no steeper than the fresh flat, pi d / L_r <= (L/2) /
+ *  sqrt(R^2 - L^2/4), about L_r >= 0.785 L; ignored for sharp flats);
+ *  `position` (m, |position| <= 1e8): the travel at which the centre of
  *  the flat reaches the contact; the flat recurs at position + k P for
  *  every integer k.  @return the source, or NULL with *err filled
  *  (WR_EINVAL naming the field and its value, WR_ENOMEM). */
 WR_API wr_source *wr_source_flat_create(double length, double radius, int shape,
                                         double rounded_length, double position, wr_error *err);
 
-/** Dipped joint or weld: total dip angle `angle` (rad, 0 < angle < pi/2),
- *  dipped length `length` (m, > 0) centred at `position` (m); `radius`
- *  (m, >= 0): 0 gives the raw V, > 0 the path of a wheel of that radius.
+/** Dipped joint or weld: total dip angle `angle` (rad, 0 < angle <= 0.1),
+ *  dipped length `length` (m, 1 mm .. 20 m; depth tan(angle/2) length/2 at
+ *  most 50 mm) centred at `position` (m); `radius` (m, 0 or 0.1 .. 1.5): 0
+ *  gives the raw V, > 0 the path of a wheel of that radius.
  *  @return the source or NULL with *err filled. */
 WR_API wr_source *wr_source_joint_create(double angle, double length, double position,
                                          double radius, wr_error *err);
 
-/** Rail step of `height` h (m, nonzero and finite; > 0: step up) at
+/** Rail step of `height` h (m, nonzero, |h| <= 50 mm; > 0: step up) at
  *  `position` (m); `radius` as for joints (0: the raw step, a jump).
  *  @return the source or NULL with *err filled. */
 WR_API wr_source *wr_source_step_create(double height, double position, double radius,
                                         wr_error *err);
 
-/** Local cosine dip of `depth` d (m, > 0) and `length` l (m, > 0) centred
- *  at `position` (m); `radius` (m, >= 0): 0 gives the cosine, > 0 the path
+/** Local cosine dip of `depth` d (m, 0 < d <= 50 mm) and `length` l (m,
+ *  1 mm .. 20 m) centred at `position` (m); `radius` (m, 0 or 0.1 .. 1.5):
+ *  0 gives the cosine, > 0 the path
  *  of a wheel of that radius over it.  @return the source or NULL with
  *  *err filled. */
 WR_API wr_source *wr_source_dip_create(double depth, double length, double position,
                                        double radius, wr_error *err);
 
-/** Measured profile: n >= 2 points x[i] (m, finite, strictly increasing),
- *  z[i] (m, finite, positive downward: a dip of the rail, or material
+/** Measured profile: n >= 2 points x[i] (m, |x| <= 1e8, strictly
+ *  increasing), z[i] (m, |z| <= 50 mm, positive downward: a dip of the
+ *  rail, or material
  *  missing from the wheel), `method` a wr_interp_method, `side` a
  *  wr_source_side, `position` (m): the travel of the point x = 0 (rail:
  *  the profile is sampled at x - position; wheel: the arc point x = 0
@@ -260,7 +259,8 @@ WR_API int wr_source_kind_of(const wr_source *s);
 /** Sample the source at x0 + k step, k < n (m): out[k] = z (add = 0) or
  *  out[k] += z (add != 0: sources add).  No allocation.
  *  @return WR_OK or WR_EINVAL (s or out NULL, n = 0, x0 or step not finite,
- *  step <= 0, the last position not finite). */
+ *  step <= 0, the last position not finite, a position beyond
+ *  +- WR_SOURCE_TRAVEL_MAX). */
 WR_API int wr_source_sample(const wr_source *s, double x0, size_t n, double step, int add,
                             double *out, wr_error *err);
 

@@ -1,8 +1,7 @@
 /* source_internal.h — the excitation-source handle and the kind table's
  * entry type, shared by source.c (construction, checks, sampling),
- * source_kinds.c (the table) and one file per family of kinds:
- * source_flat.c, source_rail.c (joints, steps, dips), source_measured.c,
- * source_corrugation.c, source_polygon.c; source_envelope.c holds the
+ * source_kinds.c (the table) and the files of the kinds, source_<kind>.c
+ * (source_rail.c: joints, steps, dips); source_envelope.c holds the
  * rolled paths they share. */
 #ifndef WR_SOURCE_INTERNAL_H
 #define WR_SOURCE_INTERNAL_H

@@ -40,7 +40,8 @@ double wr__polygon_at(const wr_source *s, double u);
 /* From light-rail and test-rig wheels to the largest driving wheels. */
 #define RADIUS_LO 0.1
 #define RADIUS_HI 1.5
-#define WHY_RADIUS "railway wheels have radii of 0.1 .. 1.5 m (0: none, the raw rail profile)"
+#define WHY_RADIUS "railway wheels have radii of 0.1 .. 1.5 m (0, where the kind allows it: " \
+                   "the raw rail profile)"
 /* Vertical defects over short lengths stay within a few millimetres; the
  * track-geometry limits for longitudinal level are 10-30 mm over 3-25 m.
  * 50 mm is beyond any of them (a height typed in mm as m is refused). */

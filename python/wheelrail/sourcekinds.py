@@ -108,3 +108,18 @@ _BY_NAME = {k.name: k for k in KINDS}
 def kind(name) -> Kind:
     """The kind called `name` (KeyError if none)."""
     return _BY_NAME[name]
+
+
+def table_text() -> str:
+    """The table as text: one block per kind, one line per parameter with
+    its limits and why (python -c "import wheelrail.sourcekinds as s;
+    print(s.table_text())")."""
+    out = []
+    for k in KINDS:
+        side = "rail or wheel" if k.borne == "either" else k.borne
+        out.append(f"{k.name} (on the {side}; radius: {k.rolled}): {k.summary}")
+        for p in k.params:
+            lo = ("(" if p.lo_open else "[") + f"{p.lo:g}"
+            hi = f"{p.hi:g}" + (")" if p.hi_open else "]")
+            out.append(f"  {p.name:15s} {p.unit:4s} {lo}, {hi}  {p.reason}")
+    return "\n".join(out)
