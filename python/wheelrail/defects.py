@@ -531,7 +531,8 @@ def _table_class(k):
     lines += [f"  {p.describe()}" + ("" if p.default is None else f" (default {p.default:g})")
               for p in k.values]
     if k.rolled in ("raw", "rolled"):
-        lines.append(f"  rolled: the path of the wheel centre over it (default {k.rolled == 'rolled'})")
+        lines.append("  rolled: the path of the wheel centre over it "
+                     f"(default {k.rolled == 'rolled'})")
     if k.has_radius:
         lines.append("  radius: the wheel's (m); None takes the run's wheel's")
     P = inspect.Parameter

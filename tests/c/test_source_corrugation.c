@@ -120,31 +120,29 @@ static void rolled_patch(void)
     wr_source_destroy(mid);
 }
 
+#define MADE(call) wrt_source_made(call)
+#define GONE(call, needle) wrt_source_refused((call), &e, (needle))
+
 static void limits(void)
 {
     wr_error e;
-    wr_source *s;
     int k = wr_source_kind_lookup("corrugation");
-#define OK(call) (s = (call), wr_source_destroy(s), s != NULL)
-#define NO(call, needle) (memset(&e, 0, sizeof e), s = (call), wr_source_destroy(s), \
-                          s == NULL && wrt_has(&e, needle))
     wrt_check(k >= 0 && wr_source_kind_borne(k) == WR_ON_RAIL &&
                   wr_source_kind_rolled(k) == WR_SOURCE_RAW_DEFAULT,
               "corrugation: in the table, on the rail, raw by default");
-    wrt_check(OK(corrugation(1e-3, 0.05, 3, 0, 0, NULL)) &&
-                  NO(corrugation(1.001e-3, 0.05, 3, 0, 0, &e), "amplitude = 0.001001 m: too large") &&
-                  OK(corrugation(1e-5, 0.01, 3, 0, 0, NULL)) &&
-                  NO(corrugation(1e-5, 0.0099, 3, 0, 0, &e), "wavelength = 0.0099 m: too small") &&
-                  OK(corrugation(1e-5, 3.0, 3, 0, 0, NULL)) &&
-                  NO(corrugation(1e-5, 3.01, 3, 0, 0, &e), "wavelength = 3.01 m: too large") &&
-                  OK(corrugation(1e-5, 0.05, 1, 0, 0, NULL)) &&
-                  NO(corrugation(1e-5, 0.05, 0, 0, 0, &e), "count = 0: too small") &&
-                  NO(corrugation(1e-5, 0.05, 2.5, 0, 0, &e), "count = 2.5: must be a whole") &&
-                  NO(corrugation(0, 0.05, 2, 0, 0, &e), "amplitude = 0 m: must be positive") &&
-                  NO(corrugation(1e-5, 0.05, 2, 1e8 - 0.05, 0, &e), "beyond the travel limit"),
+    wrt_check(MADE(corrugation(1e-3, 0.05, 3, 0, 0, NULL)) &&
+                  GONE(corrugation(1.001e-3, 0.05, 3, 0, 0, &e), "amplitude = 0.001001 m") &&
+                  GONE(corrugation(1.001e-3, 0.05, 3, 0, 0, &e), "too large") &&
+                  MADE(corrugation(1e-5, 0.01, 3, 0, 0, NULL)) &&
+                  GONE(corrugation(1e-5, 0.0099, 3, 0, 0, &e), "0.0099 m: too small") &&
+                  MADE(corrugation(1e-5, 3.0, 3, 0, 0, NULL)) &&
+                  GONE(corrugation(1e-5, 3.01, 3, 0, 0, &e), "wavelength = 3.01 m: too large") &&
+                  MADE(corrugation(1e-5, 0.05, 1, 0, 0, NULL)) &&
+                  GONE(corrugation(1e-5, 0.05, 0, 0, 0, &e), "count = 0: too small") &&
+                  GONE(corrugation(1e-5, 0.05, 2.5, 0, 0, &e), "2.5: must be a whole") &&
+                  GONE(corrugation(0, 0.05, 2, 0, 0, &e), "0 m: must be positive") &&
+                  GONE(corrugation(1e-5, 0.05, 2, 1e8 - 0.05, 0, &e), "beyond the travel limit"),
               "corrugation: limits just inside accepted, just outside refused naming them");
-#undef OK
-#undef NO
 }
 
 void wrt_suite_source_corrugation(void)

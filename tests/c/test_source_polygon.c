@@ -53,7 +53,8 @@ static void shape(void)
                   fabs(at(s, pos + 3 * P + 0.01) - at(s, pos + 0.01)) < 1e-15,
               "polygon: period 2 pi R, depth a, a low spot at the position, recurring");
     for (k = 0; k < 1000; k++) { /* n whole waves per revolution: 2n sign changes */
-        double z0 = at(s, pos + P * k / 1000.0 + 1e-4), z1 = at(s, pos + P * (k + 1) / 1000.0 + 1e-4);
+        double z0 = at(s, pos + P * k / 1000.0 + 1e-4);
+        double z1 = at(s, pos + P * (k + 1) / 1000.0 + 1e-4);
         changes += (z0 > 0) != (z1 > 0);
     }
     for (k = 0; k <= 100; k++) {
@@ -70,29 +71,26 @@ static void shape(void)
     wr_source_destroy(s);
 }
 
+#define MADE(call) wrt_source_made(call)
+#define GONE(call, needle) wrt_source_refused((call), &e, (needle))
+
 static void limits(void)
 {
     wr_error e;
-    wr_source *s;
     int k = wr_source_kind_lookup("wheel_polygon");
-#define OK(call) (s = (call), wr_source_destroy(s), s != NULL)
-#define NO(call, needle) (memset(&e, 0, sizeof e), s = (call), wr_source_destroy(s), \
-                          s == NULL && wrt_has(&e, needle))
     wrt_check(k >= 0 && wr_source_kind_borne(k) == WR_ON_WHEEL &&
                   wr_source_kind_rolled(k) == WR_SOURCE_RADIUS_NEEDED,
               "polygon: in the table, on the wheel, needs the radius");
-    wrt_check(OK(polygon(40, 1e-6, 0, 0.46, NULL)) &&
-                  NO(polygon(41, 1e-6, 0, 0.46, &e), "order = 41: too large") &&
-                  NO(polygon(0, 1e-6, 0, 0.46, &e), "order = 0: too small") &&
-                  NO(polygon(2.5, 1e-6, 0, 0.46, &e), "order = 2.5: must be a whole") &&
-                  OK(polygon(1, 2e-3, 0, 0.46, NULL)) &&
-                  NO(polygon(1, 2.1e-3, 0, 0.46, &e), "amplitude = 0.0021 m: too large") &&
-                  OK(polygon(10, 4.6e-4, 0, 0.46, NULL)) &&
-                  NO(polygon(10, 4.7e-4, 0, 0.46, &e), "exceeds 0.1 radius") &&
-                  NO(polygon(3, 1e-4, 0, 0, &e), "radius = 0 m: too small"),
+    wrt_check(MADE(polygon(40, 1e-6, 0, 0.46, NULL)) &&
+                  GONE(polygon(41, 1e-6, 0, 0.46, &e), "order = 41: too large") &&
+                  GONE(polygon(0, 1e-6, 0, 0.46, &e), "order = 0: too small") &&
+                  GONE(polygon(2.5, 1e-6, 0, 0.46, &e), "order = 2.5: must be a whole") &&
+                  MADE(polygon(1, 2e-3, 0, 0.46, NULL)) &&
+                  GONE(polygon(1, 2.1e-3, 0, 0.46, &e), "amplitude = 0.0021 m: too large") &&
+                  MADE(polygon(10, 4.6e-4, 0, 0.46, NULL)) &&
+                  GONE(polygon(10, 4.7e-4, 0, 0.46, &e), "exceeds 0.1 radius") &&
+                  GONE(polygon(3, 1e-4, 0, 0, &e), "radius = 0 m: too small"),
               "polygon: limits just inside accepted, just outside refused naming them");
-#undef OK
-#undef NO
 }
 
 void wrt_suite_source_polygon(void)

@@ -91,62 +91,62 @@ static void every_kind(void)
               "table: unknown kinds and measured through wr_source_create refused");
 }
 
-#define OK(call) (s = (call), wr_source_destroy(s), s != NULL)
-#define NO(call, needle) (memset(&e, 0, sizeof e), s = (call), wr_source_destroy(s), \
-                          s == NULL && wrt_has(&e, needle))
+
+/* shorthands of the checks below: made, or refused with `needle` */
+#define MADE(call) wrt_source_made(call)
+#define GONE(call, needle) wrt_source_refused((call), &e, (needle))
 
 static void plausible(void)
 {
     wr_error e;
-    wr_source *s;
     double x[2] = {0, 0.1}, z_ok[2] = {0, 0.05}, z_no[2] = {0, 0.0501}, z_m[2] = {0, 1.0};
-    const double R = 0.46, L = 0.05, a = 0.5 * L;
-    /* the worn flat's shortest length: pi d sqrt(R^2 - a^2) / a */
+    const double R = 0.46, L = 0.05, a = 0.5 * L, SH = WR_FLAT_SHARP, RO = WR_FLAT_ROUNDED;
+    /* the worn flat's shortest length: pi d sqrt(R^2 - a^2) / a; the
+     * longest joint 50 mm deep at 0.1 rad: 2 (0.05) / tan(0.05) */
     double d = R - sqrt(R * R - a * a), lr_min = WRT_PI * d * sqrt(R * R - a * a) / a;
-    wrt_check(OK(wr_source_flat_create(1e-3, R, WR_FLAT_SHARP, 0, 0, NULL)) &&
-                  NO(wr_source_flat_create(0.999e-3, R, WR_FLAT_SHARP, 0, 0, &e),
-                     "flat: length = 0.000999 m: too small"),
+    double l_deep = 2 * 0.05 / tan(0.05);
+    wrt_check(MADE(wr_source_flat_create(1e-3, R, SH, 0, 0, NULL)) &&
+                  GONE(wr_source_flat_create(0.999e-3, R, SH, 0, 0, &e), "length = 0.000999 m"),
               "flat: 1 mm accepted, 0.999 mm refused");
-    wrt_check(OK(wr_source_flat_create(L, R, WR_FLAT_ROUNDED, lr_min * (1 + 1e-9), 0, NULL)) &&
-                  NO(wr_source_flat_create(L, R, WR_FLAT_ROUNDED, lr_min * (1 - 1e-9), 0, &e),
-                     "steeper than the fresh flat") &&
-                  NO(wr_source_flat_create(L, R, WR_FLAT_ROUNDED, 1e-9, 0, &e),
-                     "rounded_length = 1e-09 m: too small"),
+    wrt_check(MADE(wr_source_flat_create(L, R, RO, lr_min * (1 + 1e-9), 0, NULL)) &&
+                  GONE(wr_source_flat_create(L, R, RO, lr_min * (1 - 1e-9), 0, &e),
+                       "steeper than the fresh flat") &&
+                  GONE(wr_source_flat_create(L, R, RO, 1e-9, 0, &e),
+                       "rounded_length = 1e-09 m: too small"),
               "rounded flat: no steeper than the fresh flat (%.6g m = %.3f L), a 1 nm one "
               "refused", lr_min, lr_min / L);
-    wrt_check(OK(wr_source_joint_create(0.005, 20, 0, 0, NULL)) &&
-                  NO(wr_source_joint_create(0.005, 20.001, 0, 0, &e), "joint: length = 20.001 m") &&
-                  NO(wr_source_joint_create(0.02, 1e9, 0, 0, &e), "too large") &&
-                  OK(wr_source_joint_create(0.1, 2 * 0.05 / tan(0.05) * (1 - 1e-9), 0, 0, NULL)) &&
-                  NO(wr_source_joint_create(0.1, 2 * 0.05 / tan(0.05) * (1 + 1e-9), 0, 0, &e),
-                     "too deep"),
+    wrt_check(MADE(wr_source_joint_create(0.005, 20, 0, 0, NULL)) &&
+                  GONE(wr_source_joint_create(0.005, 20.001, 0, 0, &e), "length = 20.001 m") &&
+                  GONE(wr_source_joint_create(0.02, 1e9, 0, 0, &e), "too large") &&
+                  MADE(wr_source_joint_create(0.1, l_deep * (1 - 1e-9), 0, 0, NULL)) &&
+                  GONE(wr_source_joint_create(0.1, l_deep * (1 + 1e-9), 0, 0, &e), "too deep"),
               "joint: 20 m and 50 mm deep accepted, longer or deeper refused (1e9 m too)");
-    wrt_check(OK(wr_source_measured_create(2, x, z_ok, 0, 0, 0, 0, NULL)) &&
-                  NO(wr_source_measured_create(2, x, z_no, 0, 0, 0, 0, &e), "z[1] = 0.0501 m") &&
-                  NO(wr_source_measured_create(2, x, z_m, 0, 0, 0, 0, &e), "a profile in mm?"),
+    wrt_check(MADE(wr_source_measured_create(2, x, z_ok, 0, 0, 0, 0, NULL)) &&
+                  GONE(wr_source_measured_create(2, x, z_no, 0, 0, 0, 0, &e), "z[1] = 0.0501 m") &&
+                  GONE(wr_source_measured_create(2, x, z_m, 0, 0, 0, 0, &e), "a profile in mm?"),
               "measured: heights of 50 mm accepted, 50.1 mm and 1 m refused");
-    wrt_check(OK(wr_source_step_create(0.05, 0, R, NULL)) &&
-                  NO(wr_source_step_create(0.0501, 0, R, &e), "step: height = 0.0501 m") &&
-                  OK(wr_source_dip_create(0.05, 0.5, 0, 0, NULL)) &&
-                  NO(wr_source_dip_create(0.0501, 0.5, 0, 0, &e), "dip: depth = 0.0501 m"),
+    wrt_check(MADE(wr_source_step_create(0.05, 0, R, NULL)) &&
+                  GONE(wr_source_step_create(0.0501, 0, R, &e), "step: height = 0.0501 m") &&
+                  MADE(wr_source_dip_create(0.05, 0.5, 0, 0, NULL)) &&
+                  GONE(wr_source_dip_create(0.0501, 0.5, 0, 0, &e), "dip: depth = 0.0501 m"),
               "step and dip: 50 mm accepted, 50.1 mm refused");
-    wrt_check(OK(wr_source_flat_create(L, 0.1, WR_FLAT_SHARP, 0, 0, NULL)) &&
-                  NO(wr_source_flat_create(L, 0.0999, WR_FLAT_SHARP, 0, 0, &e), "radius = 0.0999") &&
-                  OK(wr_source_flat_create(L, 1.5, WR_FLAT_SHARP, 0, 0, NULL)) &&
-                  NO(wr_source_flat_create(L, 1.501, WR_FLAT_SHARP, 0, 0, &e), "radius = 1.501"),
+    wrt_check(MADE(wr_source_flat_create(L, 0.1, SH, 0, 0, NULL)) &&
+                  GONE(wr_source_flat_create(L, 0.0999, SH, 0, 0, &e), "radius = 0.0999") &&
+                  MADE(wr_source_flat_create(L, 1.5, SH, 0, 0, NULL)) &&
+                  GONE(wr_source_flat_create(L, 1.501, SH, 0, 0, &e), "radius = 1.501"),
               "wheel radius: 0.1 .. 1.5 m");
 }
 
 static void far_positions(void)
 {
     wr_error e;
-    wr_source *s, *near, *far;
+    wr_source *near, *far;
     const double R = 0.46, L = 0.05, P_far = 1e8 - 1;
     double a[400], b[400], worst = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
     int k;
-    wrt_check(NO(wr_source_flat_create(L, R, WR_FLAT_SHARP, 0, 1e15, &e),
-                 "position = 1e+15 m: too large") &&
-                  NO(wr_source_flat_create(L, R, WR_FLAT_SHARP, 0, 1.000001e8, &e), "position"),
+    wrt_check(GONE(wr_source_flat_create(L, R, WR_FLAT_SHARP, 0, 1e15, &e),
+                   "position = 1e+15 m: too large") &&
+                  GONE(wr_source_flat_create(L, R, WR_FLAT_SHARP, 0, 1.000001e8, &e), "position"),
               "flat: positions beyond 1e8 m refused (at 1e15 m every sample rounded to one)");
     near = wr_source_flat_create(L, R, WR_FLAT_SHARP, 0, 0.0, NULL);
     far = wr_source_flat_create(L, R, WR_FLAT_SHARP, 0, P_far, NULL);
@@ -160,7 +160,8 @@ static void far_positions(void)
     }
     /* the ulp of 1e8 m is 1.5e-8 m, times the path's slope L/(2R) ~ 0.05 */
     wrt_check(worst < 2e-9 && hi - lo > 0.99 * wr_source_depth(far),
-              "flat at 1e8 - 1 m: the same path as at 0 within %.2g m (its full depth range %.3g m)",
+              "flat at 1e8 - 1 m: the same path as at 0 within %.2g m (its full depth range "
+              "%.3g m)",
               worst, hi - lo);
     wrt_check(wrt_refused(wr_source_sample(near, 1.5e8, 1, 1e-3, 0, a, &e), WR_EINVAL, &e,
                           "beyond the travel limit") &&

@@ -76,3 +76,17 @@ int wrt_refused(int status, int want, const wr_error *e, const char *needle)
 {
     return status == want && wrt_has(e, needle);
 }
+
+int wrt_source_made(wr_source *s)
+{
+    int made = s != NULL;
+    wr_source_destroy(s);
+    return made;
+}
+
+int wrt_source_refused(wr_source *s, const wr_error *e, const char *needle)
+{
+    int refused = s == NULL && wrt_has(e, needle);
+    wr_source_destroy(s);
+    return refused;
+}

@@ -47,4 +47,9 @@ int wrt_has(const wr_error *e, const char *needle);
  * contains needle. */
 int wrt_refused(int status, int want, const wr_error *e, const char *needle);
 
+/* An excitation source from a constructor's call: 1 if it was made (then
+ * destroyed), or 1 if it was refused with e's message containing needle. */
+int wrt_source_made(wr_source *s);
+int wrt_source_refused(wr_source *s, const wr_error *e, const char *needle);
+
 #endif

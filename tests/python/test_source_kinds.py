@@ -54,13 +54,15 @@ def test_polygon_rides_on_the_wheel():
 
 
 @pytest.mark.parametrize("make, needle", [
-    (lambda: wr.Corrugation(2e-3, 0.05, 3), "corrugation: amplitude = 0.002 m: too large (at most 0.001 m"),
+    (lambda: wr.Corrugation(2e-3, 0.05, 3),
+     "corrugation: amplitude = 0.002 m: too large (at most 0.001 m"),
     (lambda: wr.Corrugation(1e-5, 0.05, 2.5), "corrugation: count = 2.5: must be a whole number"),
     (lambda: wr.Corrugation(1e-5, 0.05), "corrugation: missing count"),
     (lambda: wr.Corrugation(1e-5, 0.05, 3, 0.0, 1.0), "corrugation: 5 values given"),
     (lambda: wr.Corrugation(1e-5, 0.05, 3, pitch=1), "corrugation: unknown parameter 'pitch'"),
     (lambda: wr.Corrugation("x", 0.05, 3), "corrugation: amplitude"),
-    (lambda: wr.WheelPolygon(8, 1e-4, rolled=True), "wheel_polygon: rolled = True: this kind is on the wheel"),
+    (lambda: wr.WheelPolygon(8, 1e-4, rolled=True),
+     "wheel_polygon: rolled = True: this kind is on the wheel"),
     (lambda: wr.WheelPolygon(20, 3e-4), "exceeds 0.1 radius"),
     (lambda: wr.WheelPolygon(8, 1e-4, position=2e8), "position = 2e+08 m: too large"),
 ])
