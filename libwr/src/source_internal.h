@@ -45,7 +45,7 @@ typedef struct wr__source_param {
 
 struct wr__source_kind {
     const char *name;
-    const char *summary; /* one line: what it is, its parameters */
+    const char *summary; /* a few words: what it is */
     int borne;           /* WR_ON_RAIL, WR_ON_WHEEL or WR_ON_EITHER */
     int rolled;          /* the radius: WR_SOURCE_ROLLED_* */
     int needs_points;    /* 1: made by wr_source_measured_create only */
