@@ -49,8 +49,12 @@ static void every_kind(void)
         if (wr_source_kind_needs_points(k))
             continue;
         {
+            double back[WR_SOURCE_MAX_PARAMS];
             wr_source *s = wr_source_create(k, p, &e);
-            wrt_check(s != NULL, "%s: made from values inside its limits (%s)", name,
+            wrt_check(s != NULL && wr_source_kind_of(s) == k &&
+                          wr_source_params(s, back) == WR_OK &&
+                          memcmp(back, p, (size_t)np * sizeof *p) == 0,
+                      "%s: made from values inside its limits, which it gives back (%s)", name,
                       s ? "ok" : e.message);
             wr_source_destroy(s);
         }

@@ -17,7 +17,7 @@ RUN = ("run", "--bay", "0.6", "--speed", "20", "--length", "0.6", "--memory", "0
 
 def test_every_kind_has_a_class_a_file_type_and_limits():
     names = [k.name for k in sourcekinds.KINDS]
-    assert names[:5] == ["flat", "joint", "step", "dip", "measured"]
+    assert names[:5] == ["flat", "joint", "step", "dip", "measured"]  # the wr_source_kind enum
     assert {"corrugation", "wheel_polygon"} <= set(names)
     for k in sourcekinds.KINDS:
         cls = wr.defects.CLASSES[k.name]
@@ -25,8 +25,10 @@ def test_every_kind_has_a_class_a_file_type_and_limits():
         assert getattr(wr, cls.__name__) is cls and cls.__name__ in wr.__all__
         for p in k.params:
             assert p.unit and p.reason and p.lo < p.hi, (k.name, p)
-    assert [_option(k) for k in _listed_kinds()] == ["joint", "rail-step", "dip", "corrugation",
-                                                     "wheel-polygon"]
+    # every kind whose values are numbers has its option (more kinds may follow)
+    options = [_option(k) for k in _listed_kinds()]
+    assert {"joint", "rail-step", "dip", "corrugation", "wheel-polygon"} <= set(options)
+    assert "flat" not in options and "measured" not in options
 
 
 def test_corrugation_samples_the_c_kind_and_rolls():
