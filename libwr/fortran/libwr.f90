@@ -58,6 +58,11 @@ module libwr
                                WR_ATTACH_SLEEPER = 2, WR_ATTACH_DAMPER = 3, &
                                WR_ATTACH_MEASURED = 4
   integer(c_int), parameter :: WR_ATTACHMENT_MAX_PARAMS = 16
+  integer(c_int), parameter :: WR_ATTACHMENT_MAX_SPRINGS = 4
+  ! enum wr_law_type
+  integer(c_int), parameter :: WR_LAW_HYSTERETIC = 0, WR_LAW_VISCOUS = 1, WR_LAW_PRONY = 2, &
+                               WR_LAW_ZENER = 3
+  integer(c_int), parameter :: WR_LAW_MAX_PARAMS = 4, WR_LAW_MAX_BRANCHES = 16
   ! enum wr_pad
   integer(c_int), parameter :: WR_PAD_STIFF = 0, WR_PAD_SOFT = 1
   ! enum wr_start
@@ -75,8 +80,20 @@ module libwr
     character(kind=c_char) :: message(WR_ERRMSG_SIZE)
   end type wr_error
 
+  ! a damping law (wr.h); a zeroed law (wr_law_hysteretic()) is hysteretic.
+  ! prony branch j: strength k_branch(j) N/m, relaxation time tau_branch(j) s
+  type, bind(c) :: wr_law
+    integer(c_int) :: type = 0
+    integer(c_int) :: n_branches = 0
+    real(c_double) :: param(WR_LAW_MAX_PARAMS) = 0
+    real(c_double) :: k_branch(WR_LAW_MAX_BRANCHES) = 0
+    real(c_double) :: tau_branch(WR_LAW_MAX_BRANCHES) = 0
+    integer(c_int) :: lossless = 0
+  end type wr_law
+
   type, bind(c) :: wr_rail
     real(c_double) :: E, G, rho, area, second_moment, kappa, eta
+    type(wr_law) :: law
   end type wr_rail
 
   ! param(i + 1) is parameter i of the kind (wr_attachment_param_name(kind, i));
@@ -87,6 +104,7 @@ module libwr
     real(c_double) :: param(WR_ATTACHMENT_MAX_PARAMS)
     integer(c_size_t) :: n_points
     type(c_ptr) :: points
+    type(wr_law) :: law(WR_ATTACHMENT_MAX_SPRINGS)
   end type wr_attachment
 
   ! attachments: a C pointer to n_attachments entries, owned when capacity > 0
@@ -222,6 +240,140 @@ module libwr
       integer(c_int) :: wr_attachment_mass_count
     end function wr_attachment_mass_count
 
+    function wr_attachment_spring_count(kind) bind(c, name="wr_attachment_spring_count")
+      import :: c_int
+      integer(c_int), value :: kind
+      integer(c_int) :: wr_attachment_spring_count
+    end function wr_attachment_spring_count
+
+    function wr_attachment_spring_name(kind, s) bind(c, name="wr_attachment_spring_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: kind, s
+      type(c_ptr) :: wr_attachment_spring_name
+    end function wr_attachment_spring_name
+
+    function wr_attachment_spring_index(kind, name) bind(c, name="wr_attachment_spring_index")
+      import :: c_int, c_char
+      integer(c_int), value :: kind
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int) :: wr_attachment_spring_index
+    end function wr_attachment_spring_index
+
+    function wr_attachment_spring_params(kind, s, k_index, eta_index) &
+        bind(c, name="wr_attachment_spring_params")
+      import :: c_int
+      integer(c_int), value :: kind, s
+      integer(c_int), intent(out) :: k_index, eta_index
+      integer(c_int) :: wr_attachment_spring_params
+    end function wr_attachment_spring_params
+
+    ! damping laws (a spring's law is a%law(s + 1), the rail's rail%law)
+    function wr_law_count() bind(c, name="wr_law_count")
+      import :: c_int
+      integer(c_int) :: wr_law_count
+    end function wr_law_count
+
+    function wr_law_name(type) bind(c, name="wr_law_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: type
+      type(c_ptr) :: wr_law_name
+    end function wr_law_name
+
+    function wr_law_lookup(name) bind(c, name="wr_law_lookup")
+      import :: c_int, c_char
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int) :: wr_law_lookup
+    end function wr_law_lookup
+
+    function wr_law_param_count(type) bind(c, name="wr_law_param_count")
+      import :: c_int
+      integer(c_int), value :: type
+      integer(c_int) :: wr_law_param_count
+    end function wr_law_param_count
+
+    function wr_law_param_name(type, i) bind(c, name="wr_law_param_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: type, i
+      type(c_ptr) :: wr_law_param_name
+    end function wr_law_param_name
+
+    function wr_law_param_unit(type, i) bind(c, name="wr_law_param_unit")
+      import :: c_int, c_ptr
+      integer(c_int), value :: type, i
+      type(c_ptr) :: wr_law_param_unit
+    end function wr_law_param_unit
+
+    function wr_law_column_count(type) bind(c, name="wr_law_column_count")
+      import :: c_int
+      integer(c_int), value :: type
+      integer(c_int) :: wr_law_column_count
+    end function wr_law_column_count
+
+    function wr_law_column_name(type, j) bind(c, name="wr_law_column_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: type, j
+      type(c_ptr) :: wr_law_column_name
+    end function wr_law_column_name
+
+    function wr_law_column_unit(type, j) bind(c, name="wr_law_column_unit")
+      import :: c_int, c_ptr
+      integer(c_int), value :: type, j
+      type(c_ptr) :: wr_law_column_unit
+    end function wr_law_column_unit
+
+    function wr_law_hysteretic() bind(c, name="wr_law_hysteretic")
+      import :: wr_law
+      type(wr_law) :: wr_law_hysteretic
+    end function wr_law_hysteretic
+
+    function wr_law_viscous(c) bind(c, name="wr_law_viscous")
+      import :: wr_law, c_double
+      real(c_double), value :: c
+      type(wr_law) :: wr_law_viscous
+    end function wr_law_viscous
+
+    function wr_law_zener(k_inf, tau, alpha) bind(c, name="wr_law_zener")
+      import :: wr_law, c_double
+      real(c_double), value :: k_inf, tau, alpha
+      type(wr_law) :: wr_law_zener
+    end function wr_law_zener
+
+    function wr_law_prony(law, n, k, tau) bind(c, name="wr_law_prony")
+      import :: wr_law, c_int, c_double
+      type(wr_law), intent(out) :: law
+      integer(c_int), value :: n
+      real(c_double), intent(in) :: k(*), tau(*)
+      integer(c_int) :: wr_law_prony
+    end function wr_law_prony
+
+    function wr_law_check(law, k, where, err) bind(c, name="wr_law_check")
+      import :: wr_law, c_double, c_char, wr_error, c_int
+      type(wr_law), intent(in) :: law
+      real(c_double), value :: k
+      character(kind=c_char), intent(in) :: where(*)
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_law_check
+    end function wr_law_check
+
+    function wr_law_stiffness(law, k, eta, omega, out) bind(c, name="wr_law_stiffness")
+      import :: wr_law, c_double, c_int
+      type(wr_law), intent(in) :: law
+      real(c_double), value :: k, eta, omega
+      real(c_double), intent(out) :: out(2)
+      integer(c_int) :: wr_law_stiffness
+    end function wr_law_stiffness
+
+    ! f_ref = 0: the band's geometric centre; ripple: pass a real (always written)
+    function wr_law_constant_loss(k, eta, f_lo, f_hi, f_ref, law, k0, ripple, err) &
+        bind(c, name="wr_law_constant_loss")
+      import :: wr_law, c_double, wr_error, c_int
+      real(c_double), value :: k, eta, f_lo, f_hi, f_ref
+      type(wr_law), intent(out) :: law
+      real(c_double), intent(out) :: k0, ripple
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_law_constant_loss
+    end function wr_law_constant_loss
+
     function wr_attachment_make(kind, x) bind(c, name="wr_attachment_make")
       import :: wr_attachment, c_int, c_double
       integer(c_int), value :: kind
@@ -319,6 +471,17 @@ module libwr
       type(c_ptr), value :: points
       type(wr_attachment) :: wr_attachment_measured
     end function wr_attachment_measured
+
+    ! the causal twin, in place (cfg then owns its attachments: release it
+    ! with wr_track_config_free); f_ref = 0: the band's geometric centre
+    function wr_track_config_make_causal(cfg, f_lo, f_hi, f_ref, err) &
+        bind(c, name="wr_track_config_make_causal")
+      import :: wr_track_config, c_double, wr_error, c_int
+      type(wr_track_config), intent(inout) :: cfg
+      real(c_double), value :: f_lo, f_hi, f_ref
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_track_config_make_causal
+    end function wr_track_config_make_causal
 
     ! dst becomes an owning copy: release it with wr_track_config_free
     function wr_track_config_copy(dst, src) bind(c, name="wr_track_config_copy")

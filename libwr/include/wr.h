@@ -99,6 +99,124 @@ WR_API const char *wr_strerror(int status);
 /** Timoshenko rail.  Mass per length is rho * area; rotary inertia per
  *  length rho * second_moment.  (No field is called I: that name is the
  *  imaginary unit macro of <complex.h>.) */
+/* ------------------------------------------------------------------ */
+/* Damping laws (libwr/src/law.c holds the table of laws)             */
+/* ------------------------------------------------------------------ */
+
+/*
+ * A law turns a spring's static stiffness k = K(0) (N/m; for the rail the
+ * Young's modulus E, Pa) and its loss factor eta into K(omega).  Every
+ * spring of every attachment kind and the rail take one; z = i omega tau.
+ *
+ *   law         parameters (table order)   K(omega)
+ *   hysteretic  (none; uses eta)           k (1 + i eta sgn omega)
+ *   viscous     c (N s/m)                  k + i omega c
+ *   prony       columns k_branch (N/m),    k + sum_j k_j z_j / (1 + z_j),
+ *               tau_branch (s)             z_j = i omega tau_j
+ *   zener       k_inf (N/m), tau (s),      (k + k_inf z^alpha) / (1 + z^alpha)
+ *               alpha (-)
+ *
+ * hysteretic is the publication's law and the default (a zeroed wr_law);
+ * it is not causal (its impulse response starts before the load).  The
+ * other three are causal and passive (Im K >= 0 for omega > 0) exactly
+ * when: c >= 0; k_j >= 0 and tau_j > 0 (1 .. WR_LAW_MAX_BRANCHES
+ * branches); k_inf >= k, tau > 0 and 0 < alpha < 1.  z^alpha takes the
+ * branch |omega tau|^alpha e^{+-i pi alpha / 2} (sign of omega), so
+ * K(-omega) = conj K(omega) and K(0) = k is real for every law.  The kind's
+ * loss factor is used by the hysteretic law only (the others keep it as a
+ * note of the nominal loss, e.g. the one a constant-loss law was built
+ * from).  See docs/model.md, "Damping laws".
+ */
+typedef enum wr_law_type {
+    WR_LAW_HYSTERETIC = 0,
+    WR_LAW_VISCOUS = 1,
+    WR_LAW_PRONY = 2,
+    WR_LAW_ZENER = 3
+} wr_law_type;
+
+#define WR_LAW_MAX_PARAMS 4
+#define WR_LAW_MAX_BRANCHES 16
+
+/** One damping law (plain value; a zeroed struct is hysteretic). */
+typedef struct wr_law {
+    int type;                               /* a wr_law_type */
+    int n_branches;                         /* prony: 1 .. WR_LAW_MAX_BRANCHES */
+    double param[WR_LAW_MAX_PARAMS];        /* scalar parameters in table
+                                               order (wr_law_param_name) */
+    double k_branch[WR_LAW_MAX_BRANCHES];   /* prony: strengths k_j, N/m */
+    double tau_branch[WR_LAW_MAX_BRANCHES]; /* prony: relaxation times tau_j, s */
+    int lossless;                           /* 0; 1 only in the loss-free twins
+                                               the decay rate and critical
+                                               speed build: K is then
+                                               Re K(omega) (1 + i eta sgn omega) */
+} wr_law;
+
+/** Number of laws (types 0 .. count - 1). */
+WR_API int wr_law_count(void);
+/** Name of a law ("zener"), or NULL (static storage). */
+WR_API const char *wr_law_name(int type);
+/** The law called `name`, or -1. */
+WR_API int wr_law_lookup(const char *name);
+/** Number of scalar parameters of a law (-1 for an unknown law). */
+WR_API int wr_law_param_count(int type);
+/** Name and unit of scalar parameter i of a law, or NULL. */
+WR_API const char *wr_law_param_name(int type, int i);
+WR_API const char *wr_law_param_unit(int type, int i);
+/** Number of branch columns of a law (2 for prony: k_branch, tau_branch;
+ *  else 0) and their names and units (NULL when out of range). */
+WR_API int wr_law_column_count(int type);
+WR_API const char *wr_law_column_name(int type, int j);
+WR_API const char *wr_law_column_unit(int type, int j);
+
+/** Constructors (plain values).  wr_law_prony copies n pairs (k[j], tau[j])
+ *  and returns WR_EINVAL (law untouched) for n outside 1 ..
+ *  WR_LAW_MAX_BRANCHES or a NULL pointer; values are checked by
+ *  wr_law_check. */
+WR_API wr_law wr_law_hysteretic(void);
+WR_API wr_law wr_law_viscous(double c);
+WR_API wr_law wr_law_zener(double k_inf, double tau, double alpha);
+WR_API int wr_law_prony(wr_law *law, int n, const double *k, const double *tau);
+
+/** Check a law for a spring of static stiffness k (which must be positive
+ *  and finite): known type, parameters in range, passive.  `where` (may be
+ *  NULL) prefixes the message, e.g. "attachments[0].law_pad".
+ *  @return WR_OK or WR_EINVAL naming the parameter and its value. */
+WR_API int wr_law_check(const wr_law *law, double k, const char *where, wr_error *err);
+
+/** K(omega) (interleaved complex into out[2]) of a spring of static
+ *  stiffness k and loss factor eta under a checked law.
+ *  @return WR_OK, or WR_EINVAL (NULL argument, non-finite omega, or a law
+ *  wr_law_check refuses). */
+WR_API int wr_law_stiffness(const wr_law *law, double k, double eta, double omega,
+                            double out[2]);
+
+/** Default band of the constant-loss law (Hz) and the one constant-loss
+ *  laws of wr_track_config_make_causal use. */
+#define WR_CAUSAL_F_LO 20.0
+#define WR_CAUSAL_F_HI 5000.0
+
+/** A causal law with (nearly) constant loss factor eta over [f_lo, f_hi]
+ *  Hz matching the hysteretic k (1 + i eta) at f_ref: a Prony series with
+ *  relaxation times spaced 3 per decade over the band widened by 2 at each
+ *  end, its strengths fitted by non-negative least squares (so passive by
+ *  construction), scaled so that Re K(2 pi f_ref) = k exactly.  f_ref = 0
+ *  takes the band's geometric centre sqrt(f_lo f_hi).  Fills *law, the
+ *  static stiffness *k0 = K(0) (< k: the stiffness the spring is given)
+ *  and, if ripple is not NULL, the largest |Im K / Re K / eta - 1| over the
+ *  band (checked on 400 log-spaced frequencies; <= 0.02 or WR_EINVAL).
+ *  Needs k > 0, 0 < eta <= 10, 0 < f_lo < f_hi (f_hi / f_lo <= 1e4) and
+ *  f_ref in (0, inf) or 0.  Thread-safe, allocates nothing.
+ *  @return WR_OK or WR_EINVAL with the message naming the argument. */
+WR_API int wr_law_constant_loss(double k, double eta, double f_lo, double f_hi, double f_ref,
+                                wr_law *law, double *k0, double *ripple, wr_error *err);
+
+/** Timoshenko rail.  Mass per length is rho * area; rotary inertia per
+ *  length rho * second_moment.  (No field is called I: that name is the
+ *  imaginary unit macro of <complex.h>.)  `law` is the law of the
+ *  Young's modulus, with E its static value K(0) and stiffness parameters
+ *  in Pa; the shear modulus follows it in proportion, G(omega) =
+ *  G E(omega) / E.  The rail takes hysteretic (the default), prony or
+ *  zener (a viscous rail would have no wave front). */
 typedef struct wr_rail {
     double E;             /* Young's modulus, Pa */
     double G;             /* shear modulus, Pa */
@@ -107,6 +225,7 @@ typedef struct wr_rail {
     double second_moment; /* second moment of area I, m^4 */
     double kappa;         /* shear coefficient, - */
     double eta;           /* loss factor of E and G, - (must be > 0) */
+    wr_law law;           /* damping law of E and G (zeroed: hysteretic) */
 } wr_rail;
 
 /* ------------------------------------------------------------------ */
@@ -154,6 +273,8 @@ typedef enum wr_attachment_kind {
 /* Room for the scalar parameters of any kind (the largest kind today has 6;
  * a three-mass kind needs 9): adding a kind does not change the ABI. */
 #define WR_ATTACHMENT_MAX_PARAMS 16
+/* Room for the springs of any kind (the largest kind today has 2). */
+#define WR_ATTACHMENT_MAX_SPRINGS 4
 
 /** One point attachment.  Values of parameters the kind does not have are
  *  ignored. */
@@ -167,6 +288,9 @@ typedef struct wr_attachment {
     const double *points;                   /* table kinds: 3 n_points values,
                                                row-major; see ownership at
                                                wr_track_config */
+    wr_law law[WR_ATTACHMENT_MAX_SPRINGS];  /* law of spring s of the kind
+                                               (wr_attachment_spring_name);
+                                               zeroed: hysteretic */
 } wr_attachment;
 
 /** Number of kinds (kinds are 0 .. count - 1). */
@@ -197,6 +321,21 @@ WR_API const char *wr_attachment_column_unit(int kind, int j);
  *  reports (0 .. 2), or -1 for an unknown kind. */
 WR_API int wr_attachment_mass_count(int kind);
 
+/** Springs of a kind (each takes a damping law, see wr_law): their count
+ *  (0 for measured, -1 for an unknown kind), and the name of spring s, the
+ *  suffix of its file keys and parameter names: "_pad" and "_ballast"
+ *  (sleeper), "1" and "2" (damper), "" (spring, oscillator); NULL when out
+ *  of range.  A spring's stiffness is the parameter "k" + name, its loss
+ *  factor "eta" + name; its law's keys are "law" + name, and each law
+ *  parameter or column name + name (c_pad, k_branch1, tau_ballast). */
+WR_API int wr_attachment_spring_count(int kind);
+WR_API const char *wr_attachment_spring_name(int kind, int s);
+/** Index of spring `name` of a kind, or -1. */
+WR_API int wr_attachment_spring_index(int kind, const char *name);
+/** Indices of spring s's stiffness and loss parameters.  @return WR_OK or
+ *  WR_EINVAL (unknown kind or spring, NULL output). */
+WR_API int wr_attachment_spring_params(int kind, int s, int *k_index, int *eta_index);
+
 /** An attachment of `kind` at x with every parameter 0 and no table. */
 WR_API wr_attachment wr_attachment_make(int kind, double x);
 /** Set / get parameter `name` of a's kind.  @return WR_OK, or WR_EINVAL
@@ -204,7 +343,7 @@ WR_API wr_attachment wr_attachment_make(int kind, double x);
 WR_API int wr_attachment_set(wr_attachment *a, const char *name, double value);
 WR_API int wr_attachment_get(const wr_attachment *a, const char *name, double *value);
 
-/** Check a's kind, parameters and table (not x); `where` (may be NULL)
+/** Check a's kind, parameters, laws and table (not x); `where` (may be NULL)
  *  prefixes the message, e.g. "attachments[3]".  @return WR_OK or WR_EINVAL
  *  with the message naming the field and its value. */
 WR_API int wr_attachment_check(const wr_attachment *a, const char *where, wr_error *err);
@@ -285,6 +424,20 @@ WR_API void wr_track_config_free(wr_track_config *cfg);
 /** Check a configuration without creating anything.
  *  @return WR_OK or WR_EINVAL with err->message naming the bad field. */
 WR_API int wr_track_config_check(const wr_track_config *cfg, wr_error *err);
+
+/** Replace, in place, every hysteretic spring of every attachment and the
+ *  rail's hysteretic E and G by its causal constant-loss twin
+ *  (wr_law_constant_loss over [f_lo, f_hi] Hz, matched at f_ref; 0 for the
+ *  geometric centre): the spring's stiffness becomes the static k0 of the
+ *  law, its loss factor stays as the nominal eta; the rail's E and G are
+ *  scaled by the same k0 / k.  Springs already under another law, springs
+ *  with eta = 0 and table kinds are left as they are.  The causal twin of
+ *  one of the publication's tracks is wr_track_config_paper followed by
+ *  this call with WR_CAUSAL_F_LO, WR_CAUSAL_F_HI, 0.
+ *  @return WR_OK or WR_EINVAL (cfg unchanged, message naming the argument
+ *  or the spring). */
+WR_API int wr_track_config_make_causal(wr_track_config *cfg, double f_lo, double f_hi,
+                                       double f_ref, wr_error *err);
 
 typedef struct wr_track wr_track;
 

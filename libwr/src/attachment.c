@@ -4,27 +4,31 @@
  * masses.  Everything else (track, finite stretch, file readers, decay
  * rate, Python) reads kinds through this table, so a new kind is one entry
  * here plus its K(omega). */
-#include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "wr_internal.h"
 
-/* What a scalar parameter is; the role fixes its limits and lets the decay
- * rate's loss-free twin find the loss factors of any kind. */
-enum { ROLE_STIFFNESS, ROLE_LOSS, ROLE_MASS };
-
 /* What the kind is in a track, for the decay rate's default accelerometer
  * (EN 15461: on the rail damper, else mid-span between supports). */
 enum { PLACE_OTHER, PLACE_SUPPORT, PLACE_ABSORBER };
 
+/* A scalar parameter: its name and its role (roles.c: unit, range, the
+ * loss-free twin's rule). */
 typedef struct param_spec {
     const char *name;
-    const char *unit;
-    int role;
+    const wr__role *role;
 } param_spec;
+
+/* A spring of the kind: the suffix of its names and the indices of its
+ * stiffness and loss parameters; it takes a damping law (law.c). */
+typedef struct spring_spec {
+    const char *name;
+    int k, eta;
+} spring_spec;
 
 typedef struct kind_spec {
     const char *name;
@@ -38,34 +42,38 @@ typedef struct kind_spec {
     /* Displacements z[j] of the internal masses when the rail at the
      * attachment moves by w (z[j] = 0 for j >= n_mass). */
     void (*masses)(const wr_attachment *a, double omega, wr_cplx w, wr_cplx z[2]);
+    int n_spring;
+    spring_spec spring[WR_ATTACHMENT_MAX_SPRINGS];
 } kind_spec;
 
-/* Loss factors above 10 would be a very odd material. */
-#define LOSS_MAX 10.0
 /* A measured table longer than this is not a measurement (and would make a
  * file or a cffi call absurdly large). */
 #define MAX_POINTS 1000000
 
 #define P(a) (a)->param
 
+/* K of spring s of a, whose stiffness and loss are parameters ik, ie, under
+ * its law (the hysteretic law costs what it cost before laws existed). */
+#define SPRING(a, s, ik, ie, omega) wr__law_K(&(a)->law[s], P(a)[ik], P(a)[ie], omega)
+
 /* ---------------------------------------------------------------- K(omega) */
 
 static wr_cplx spring_K(const wr_attachment *a, double omega)
 {
-    return wr__hyst(P(a)[0], P(a)[1], omega);
+    return SPRING(a, 0, 0, 1, omega);
 }
 
 static wr_cplx oscillator_K(const wr_attachment *a, double omega)
 {
     double w2 = omega * omega;
-    wr_cplx k1 = wr__hyst(P(a)[0], P(a)[1], omega);
+    wr_cplx k1 = SPRING(a, 0, 0, 1, omega);
     return k1 * (-w2 * P(a)[2]) / (k1 - w2 * P(a)[2]);
 }
 
 static void oscillator_masses(const wr_attachment *a, double omega, wr_cplx w, wr_cplx z[2])
 {
     double w2 = omega * omega;
-    wr_cplx k1 = wr__hyst(P(a)[0], P(a)[1], omega);
+    wr_cplx k1 = SPRING(a, 0, 0, 1, omega);
     z[0] = k1 * w / (k1 - w2 * P(a)[2]);
     z[1] = 0;
 }
@@ -74,14 +82,14 @@ static void oscillator_masses(const wr_attachment *a, double omega, wr_cplx w, w
 static wr_cplx sleeper_K(const wr_attachment *a, double omega)
 {
     double w2 = omega * omega;
-    wr_cplx k1 = wr__hyst(P(a)[0], P(a)[1], omega), k2 = wr__hyst(P(a)[3], P(a)[4], omega);
+    wr_cplx k1 = SPRING(a, 0, 0, 1, omega), k2 = SPRING(a, 1, 3, 4, omega);
     return k1 * (k2 - w2 * P(a)[2]) / (k1 + k2 - w2 * P(a)[2]);
 }
 
 static void sleeper_masses(const wr_attachment *a, double omega, wr_cplx w, wr_cplx z[2])
 {
     double w2 = omega * omega;
-    wr_cplx k1 = wr__hyst(P(a)[0], P(a)[1], omega), k2 = wr__hyst(P(a)[3], P(a)[4], omega);
+    wr_cplx k1 = SPRING(a, 0, 0, 1, omega), k2 = SPRING(a, 1, 3, 4, omega);
     z[0] = k1 * w / (k1 + k2 - w2 * P(a)[2]);
     z[1] = 0;
 }
@@ -90,7 +98,7 @@ static void sleeper_masses(const wr_attachment *a, double omega, wr_cplx w, wr_c
 static wr_cplx damper_K(const wr_attachment *a, double omega)
 {
     double w2 = omega * omega;
-    wr_cplx k1 = wr__hyst(P(a)[0], P(a)[1], omega), k2 = wr__hyst(P(a)[3], P(a)[4], omega);
+    wr_cplx k1 = SPRING(a, 0, 0, 1, omega), k2 = SPRING(a, 1, 3, 4, omega);
     wr_cplx d1 = k1 + k2 - w2 * P(a)[2] - k2 * k2 / (k2 - w2 * P(a)[5]);
     return k1 * (d1 - k1) / d1;
 }
@@ -98,7 +106,7 @@ static wr_cplx damper_K(const wr_attachment *a, double omega)
 static void damper_masses(const wr_attachment *a, double omega, wr_cplx w, wr_cplx z[2])
 {
     double w2 = omega * omega;
-    wr_cplx k1 = wr__hyst(P(a)[0], P(a)[1], omega), k2 = wr__hyst(P(a)[3], P(a)[4], omega);
+    wr_cplx k1 = SPRING(a, 0, 0, 1, omega), k2 = SPRING(a, 1, 3, 4, omega);
     wr_cplx d2 = k2 - w2 * P(a)[5];
     z[0] = k1 * w / (k1 + k2 - w2 * P(a)[2] - k2 * k2 / d2);
     z[1] = k2 * z[0] / d2;
@@ -143,22 +151,25 @@ static void no_masses(const wr_attachment *a, double omega, wr_cplx w, wr_cplx z
 
 /* ---------------------------------------------------------------- the table */
 
-#define STIFF(n) {n, "N/m", ROLE_STIFFNESS}
-#define LOSS(n) {n, "-", ROLE_LOSS}
-#define MASS(n) {n, "kg", ROLE_MASS}
+#define STIFF(n) {n, &wr__role_stiffness}
+#define LOSS(n) {n, &wr__role_loss}
+#define MASS(n) {n, &wr__role_mass}
+#define ONE_SPRING 1, {{"", 0, 1}}
 
 static const kind_spec kinds[] = {
-    {"spring", 2, {STIFF("k"), LOSS("eta")}, 0, {{0}}, 0, PLACE_OTHER, spring_K, no_masses},
+    {"spring", 2, {STIFF("k"), LOSS("eta")}, 0, {{0}}, 0, PLACE_OTHER, spring_K, no_masses,
+     ONE_SPRING},
     {"oscillator", 3, {STIFF("k"), LOSS("eta"), MASS("m")}, 0, {{0}}, 1, PLACE_OTHER,
-     oscillator_K, oscillator_masses},
+     oscillator_K, oscillator_masses, ONE_SPRING},
     {"sleeper", 5,
      {STIFF("k_pad"), LOSS("eta_pad"), MASS("m_sleeper"), STIFF("k_ballast"), LOSS("eta_ballast")},
-     0, {{0}}, 1, PLACE_SUPPORT, sleeper_K, sleeper_masses},
+     0, {{0}}, 1, PLACE_SUPPORT, sleeper_K, sleeper_masses, 2, {{"_pad", 0, 1}, {"_ballast", 3, 4}}},
     {"damper", 6,
      {STIFF("k1"), LOSS("eta1"), MASS("m1"), STIFF("k2"), LOSS("eta2"), MASS("m2")}, 0, {{0}}, 2,
-     PLACE_ABSORBER, damper_K, damper_masses},
-    {"measured", 0, {{0}}, 3, {{"freq", "Hz", 0}, STIFF("k_real"), STIFF("k_imag")}, 0,
-     PLACE_OTHER, measured_K, no_masses},
+     PLACE_ABSORBER, damper_K, damper_masses, 2, {{"1", 0, 1}, {"2", 3, 4}}},
+    {"measured", 0, {{0}}, 3,
+     {{"freq", &wr__role_frequency}, STIFF("k_real"), STIFF("k_imag")}, 0, PLACE_OTHER,
+     measured_K, no_masses, 0, {{0}}},
 };
 
 #define N_KINDS ((int)(sizeof kinds / sizeof kinds[0]))
@@ -203,7 +214,7 @@ const char *wr_attachment_param_name(int kind, int i)
 
 const char *wr_attachment_param_unit(int kind, int i)
 {
-    return param(kind, i) ? param(kind, i)->unit : NULL;
+    return param(kind, i) ? param(kind, i)->role->unit : NULL;
 }
 
 int wr_attachment_param_range(int kind, int i, double *lo, double *hi, int *lo_inclusive)
@@ -211,9 +222,9 @@ int wr_attachment_param_range(int kind, int i, double *lo, double *hi, int *lo_i
     const param_spec *ps = param(kind, i);
     if (!ps || !lo || !hi || !lo_inclusive)
         return WR_EINVAL;
-    *lo = 0;
-    *hi = ps->role == ROLE_LOSS ? LOSS_MAX : DBL_MAX;
-    *lo_inclusive = ps->role == ROLE_LOSS;
+    *lo = ps->role->lo;
+    *hi = ps->role->hi;
+    *lo_inclusive = ps->role->lo_inclusive;
     return WR_OK;
 }
 
@@ -237,7 +248,38 @@ const char *wr_attachment_column_name(int kind, int j)
 
 const char *wr_attachment_column_unit(int kind, int j)
 {
-    return column(kind, j) ? column(kind, j)->unit : NULL;
+    return column(kind, j) ? column(kind, j)->role->unit : NULL;
+}
+
+int wr_attachment_spring_count(int kind) { return spec(kind) ? spec(kind)->n_spring : -1; }
+
+static const spring_spec *spring(int kind, int s)
+{
+    return spec(kind) && s >= 0 && s < spec(kind)->n_spring ? &spec(kind)->spring[s] : NULL;
+}
+
+const char *wr_attachment_spring_name(int kind, int s)
+{
+    return spring(kind, s) ? spring(kind, s)->name : NULL;
+}
+
+int wr_attachment_spring_index(int kind, const char *name)
+{
+    int s;
+    if (spec(kind) && name)
+        for (s = 0; s < spec(kind)->n_spring; s++)
+            if (strcmp(name, spec(kind)->spring[s].name) == 0)
+                return s;
+    return -1;
+}
+
+int wr_attachment_spring_params(int kind, int s, int *k_index, int *eta_index)
+{
+    if (!spring(kind, s) || !k_index || !eta_index)
+        return WR_EINVAL;
+    *k_index = spring(kind, s)->k;
+    *eta_index = spring(kind, s)->eta;
+    return WR_OK;
 }
 
 int wr_attachment_mass_count(int kind) { return spec(kind) ? spec(kind)->n_mass : -1; }
@@ -314,19 +356,31 @@ wr_attachment wr_attachment_measured(double x, size_t n_points, const double *po
 
 /* ---------------------------------------------------------------- checks */
 
-/* The rule wr_attachment_param_range states. */
+/* The rule wr_attachment_param_range states (the role's, roles.c). */
 static int check_param(const param_spec *ps, const char *where, double v, wr_error *err)
 {
-    const char *dot = where && *where ? "." : "";
-    if (!where)
-        where = "";
-    if (ps->role == ROLE_LOSS) {
-        if (!wr__finite(v) || v < 0 || v > LOSS_MAX)
-            return wr__err(err, WR_EINVAL, "%s%s%s = %g: loss factor must be in [0, %g]", where,
-                           dot, ps->name, v, LOSS_MAX);
-    } else if (!wr__finite(v) || v <= 0)
-        return wr__err(err, WR_EINVAL, "%s%s%s = %g: must be positive and finite (%s)", where,
-                       dot, ps->name, v, ps->unit);
+    return wr__role_check(ps->role, where, ps->name, v, err);
+}
+
+/* The law of every spring; law slots beyond the kind's springs must stay
+ * hysteretic (zeroed), so that nothing unused is silently carried. */
+static int check_laws(const kind_spec *s, const wr_attachment *a, const char *where,
+                      wr_error *err)
+{
+    char at[96];
+    int i, st;
+    for (i = 0; i < WR_ATTACHMENT_MAX_SPRINGS; i++) {
+        if (i >= s->n_spring) {
+            if (a->law[i].type != WR_LAW_HYSTERETIC)
+                return wr__err(err, WR_EINVAL, "%s%slaw[%d].type = %d: a %s has %d spring(s)",
+                               where, *where ? "." : "", i, a->law[i].type, s->name,
+                               s->n_spring);
+            continue;
+        }
+        snprintf(at, sizeof at, "%s%slaw%s", where, *where ? "." : "", s->spring[i].name);
+        if ((st = wr_law_check(&a->law[i], a->param[s->spring[i].k], at, err)))
+            return st;
+    }
     return WR_OK;
 }
 
@@ -349,7 +403,7 @@ static int check_table(const kind_spec *s, const wr_attachment *a, const char *w
         for (j = 0; j < 3; j++)
             if (!wr__finite(r[j]))
                 return wr__err(err, WR_EINVAL, "%s%s%s[%zu] = %g %s: must be finite", where,
-                               dot, s->col[j].name, i, r[j], s->col[j].unit);
+                               dot, s->col[j].name, i, r[j], s->col[j].role->unit);
         if (r[0] < 0)
             return wr__err(err, WR_EINVAL,
                            "%s%s%s[%zu] = %g Hz: must be >= 0 (K(-f) is conj K(f))", where, dot,
@@ -386,6 +440,8 @@ int wr_attachment_check(const wr_attachment *a, const char *where, wr_error *err
     for (i = 0; i < s->n_param; i++)
         if ((st = check_param(&s->param[i], where, a->param[i], err)))
             return st;
+    if ((st = check_laws(s, a, where, err)))
+        return st;
     if (s->n_col && (st = check_table(s, a, where, err)))
         return st;
     return WR_OK;
@@ -442,8 +498,11 @@ void wr__attachment_make_lossless(wr_attachment *a, double eta)
     int i;
     size_t r;
     for (i = 0; i < s->n_param; i++)
-        if (s->param[i].role == ROLE_LOSS)
+        if (s->param[i].role->twin == WR__TWIN_SET_LOSS)
             a->param[i] = eta;
+    /* a causal law keeps its storage stiffness Re K(omega), with loss eta */
+    for (i = 0; i < s->n_spring; i++)
+        a->law[i].lossless = a->law[i].type != WR_LAW_HYSTERETIC;
     if (s->n_col) {
         /* Only called on owned copies (see wr_internal.h). */
         double *p = (double *)(uintptr_t)a->points;

@@ -32,8 +32,7 @@ void wr__beam_init(wr_beam *b, const wr_rail *r, double omega)
     double w2 = omega * omega;
     wr_cplx p, q, disc, root, sa;
     b->omega = omega;
-    b->EI = wr__hyst(r->E * r->second_moment, r->eta, omega);
-    b->kGS = wr__hyst(r->kappa * r->G * r->area, r->eta, omega);
+    wr__rail_moduli(r, omega, &b->EI, &b->kGS);
     b->m = r->rho * r->area;
     b->rhoI = r->rho * r->second_moment;
     p = w2 * (b->rhoI / b->EI + b->m / b->kGS);

@@ -16,14 +16,16 @@
 
 int wr__free_init(wr_free *f, const wr_rail *r, double kf, double etaf, double omega)
 {
-    wr_cplx EI = wr__hyst(r->E * r->second_moment, r->eta, omega);
-    wr_cplx kGS = wr__hyst(r->kappa * r->G * r->area, r->eta, omega);
-    double w2 = omega * omega, m = r->rho * r->area, rhoI = r->rho * r->second_moment;
-    wr_cplx mu = w2 * m - wr__hyst(kf, etaf, omega);
-    wr_cplx g = 1.0 / kGS, e = 1.0 / EI, nu = w2 * rhoI;
-    wr_cplx P = e * nu + g * mu, Q = e * mu * (g * nu - 1.0);
-    wr_cplx root, s[2];
+    wr_cplx EI, kGS, mu, g, e, P, Q, root, s[2];
+    double w2 = omega * omega, m = r->rho * r->area, rhoI = r->rho * r->second_moment, nu;
     int j;
+    wr__rail_moduli(r, omega, &EI, &kGS);
+    mu = w2 * m - wr__hyst(kf, etaf, omega);
+    g = 1.0 / kGS;
+    e = 1.0 / EI;
+    nu = w2 * rhoI;
+    P = e * nu + g * mu;
+    Q = e * mu * (g * nu - 1.0);
     if (mu == 0)
         return WR_ESINGULAR;
     root = csqrt(P * P - 4.0 * Q);

@@ -16,7 +16,8 @@ static const wr_rail paper_rail = {
     62.92e-4, /* area, m^2: rho * area = 49.39 kg/m */
     18.16e-6, /* second moment, m^4 */
     0.40,     /* kappa */
-    0.01      /* eta */
+    0.01,     /* eta */
+    {0, 0, {0}, {0}, {0}, 0} /* law: hysteretic */
 };
 
 void wr_track_config_init(wr_track_config *cfg)
@@ -173,11 +174,83 @@ int wr_track_config_paper(wr_track_config *cfg, int pad, double bay, int dampers
     return WR_OK;
 }
 
+/* The causal twin of one hysteretic spring (k, eta): k becomes the law's
+ * static stiffness.  Other laws and eta = 0 stay. */
+static int causal_spring(wr_law *law, double *k, double eta, const double band[3],
+                         const char *where, wr_error *err)
+{
+    double k0;
+    int st;
+    if (law->type != WR_LAW_HYSTERETIC || eta == 0)
+        return WR_OK;
+    if ((st = wr_law_constant_loss(*k, eta, band[0], band[1], band[2], law, &k0, NULL, err))) {
+        char msg[WR_ERRMSG_SIZE];
+        snprintf(msg, sizeof msg, "%s", err ? err->message : "");
+        return wr__err(err, st, "%s: %s", where, msg);
+    }
+    *k = k0;
+    return WR_OK;
+}
+
+int wr_track_config_make_causal(wr_track_config *cfg, double f_lo, double f_hi, double f_ref,
+                                wr_error *err)
+{
+    wr_track_config twin;
+    double band[3], E;
+    char where[96];
+    int i, s, st;
+    band[0] = f_lo;
+    band[1] = f_hi;
+    band[2] = f_ref;
+    if (!cfg)
+        return wr__err(err, WR_EINVAL, "cfg is NULL");
+    if ((st = wr_track_config_check(cfg, err)))
+        return st;
+    if (wr_track_config_copy(&twin, cfg))
+        return wr__err(err, WR_ENOMEM, "out of memory copying the configuration");
+    E = twin.rail.E;
+    if ((st = causal_spring(&twin.rail.law, &twin.rail.E, twin.rail.eta, band, "rail", err)))
+        goto fail;
+    twin.rail.G *= twin.rail.E / E; /* G follows E (wr_rail) */
+    for (i = 0; i < twin.n_attachments; i++) {
+        wr_attachment *a = &twin.attachments[i];
+        for (s = 0; s < wr_attachment_spring_count(a->kind); s++) {
+            int ik, ie;
+            wr_attachment_spring_params(a->kind, s, &ik, &ie);
+            snprintf(where, sizeof where, "attachments[%d].law%s", i,
+                     wr_attachment_spring_name(a->kind, s));
+            if ((st = causal_spring(&a->law[s], &a->param[ik], a->param[ie], band, where, err)))
+                goto fail;
+        }
+    }
+    wr_track_config_free(cfg);
+    *cfg = twin; /* owning: cfg now owns twin's arrays */
+    return WR_OK;
+fail:
+    wr_track_config_free(&twin);
+    return st;
+}
+
 static int check_positive(wr_error *err, const char *where, const char *name, double v)
 {
     if (!wr__finite(v) || v <= 0)
         return wr__err(err, WR_EINVAL, "%s%s%s = %g: must be positive and finite", where,
                        *where ? "." : "", name, v);
+    return WR_OK;
+}
+
+/* The rail's law: any law with a finite instantaneous modulus (the shear
+ * wave front of the inversion's tail needs one). */
+static int rail_law_check(const wr_rail *r, const char *where, wr_error *err)
+{
+    char at[64];
+    int st;
+    snprintf(at, sizeof at, "%s.law", where);
+    if ((st = wr_law_check(&r->law, r->E, at, err)))
+        return st;
+    if (r->law.type == WR_LAW_VISCOUS)
+        return wr__err(err, WR_EINVAL, "%s.type = %d (viscous): a rail needs a law with a finite "
+                       "instantaneous modulus (hysteretic, prony or zener)", at, r->law.type);
     return WR_OK;
 }
 
@@ -199,7 +272,7 @@ int wr__rail_check(const wr_rail *r, const char *where, int need_loss, wr_error 
         return wr__err(err, WR_EINVAL,
                        "%s.eta = 0: a periodic track needs a rail loss factor in (0, 10] (it "
                        "tells decaying from growing Bloch waves)", where);
-    return WR_OK;
+    return rail_law_check(r, where, err);
 }
 
 /* Position and original index of an attachment, for the distinctness test. */

@@ -35,6 +35,34 @@ double wr__sgn(double omega);
 /* Complex hysteretic stiffness k (1 + i eta sgn omega). */
 wr_cplx wr__hyst(double k, double eta, double omega);
 
+/* Parameter roles (roles.c): unit, allowed range, the message's rule and
+ * what the loss-free twin does with the value. */
+enum { WR__TWIN_KEEP, WR__TWIN_SET_LOSS };
+typedef struct wr__role {
+    const char *unit;
+    double lo, hi;
+    int lo_inclusive, hi_inclusive;
+    const char *rule; /* "must be positive and finite" */
+    int twin;         /* WR__TWIN_* */
+} wr__role;
+extern const wr__role wr__role_stiffness, wr__role_loss, wr__role_mass, wr__role_strength,
+    wr__role_dashpot, wr__role_time, wr__role_order, wr__role_frequency;
+/* 1 if v is finite and in r's range. */
+int wr__role_admits(const wr__role *r, double v);
+/* WR_OK, or WR_EINVAL with "<where>.<name> = v: <rule> (<unit>)". */
+int wr__role_check(const wr__role *r, const char *where, const char *name, double v,
+                   wr_error *err);
+
+/* Damping laws (law.c), for checked laws: K of a spring of static
+ * stiffness k and loss factor eta.  The hysteretic law costs what
+ * wr__hyst costs (one branch more). */
+wr_cplx wr__law_K(const wr_law *law, double k, double eta, double omega);
+/* The instantaneous (omega -> inf) stiffness of a law, or k for the
+ * hysteretic law (whose |K| is constant): what sets a rail's wave front. */
+double wr__law_instant(const wr_law *law, double k);
+/* The rail's complex EI and kGS at omega under its law. */
+void wr__rail_moduli(const wr_rail *r, double omega, wr_cplx *EI, wr_cplx *kGS);
+
 /* The attachment module (attachment.c), for checked attachments only. */
 /* Dynamic stiffness of one attachment at omega (N/m). */
 wr_cplx wr__attachment_stiffness(const wr_attachment *a, double omega);

@@ -19,7 +19,6 @@ documented in wheelrail/finitefile.py and docs/finite_layout.md.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -159,8 +158,7 @@ class FiniteTrack(NativeObject):
 
         cfg = ffi.new("wr_finite_config *")
         lib.wr_finite_config_init(cfg)
-        for f in dataclasses.fields(Rail):
-            setattr(cfg.rail, f.name, float(getattr(rail, f.name)))
+        rail.fill(cfg.rail)
         cfg.x_start = self.x_start
         cfg.x_end = self.x_end
         carr = ffi.new("wr_attachment[]", max(len(atts), 1))

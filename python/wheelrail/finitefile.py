@@ -53,7 +53,7 @@ import tomllib
 from . import errors
 from ._native import lib
 from .finite import END_KINDS, FiniteTrack, fill_periodic
-from .track import KIND_COLUMNS, KIND_FIELDS, Attachment, Rail, Track
+from .track import KIND_COLUMNS, KIND_FIELDS, RAIL_SCALARS, Attachment, Rail, Track
 from .trackfile import parse_track, read_bytes, show
 
 TOP_KEYS = {"name", "track", "stretch", "ends", "modify", "attachment", "rail"}
@@ -178,7 +178,7 @@ def _unknown(path, where, table, allowed):
 
 
 def _rail(path, tab):
-    fields = {f.name for f in dataclasses.fields(Rail)}
+    fields = set(RAIL_SCALARS)
     _unknown(path, "[rail]", tab, fields)
     return Rail(**{k: _number(path, "rail", k, v) for k, v in tab.items()})
 

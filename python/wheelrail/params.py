@@ -24,11 +24,11 @@ import dataclasses
 import re
 
 from .checks import invalid
-from .track import KIND_FIELDS, Rail, Track
+from .track import KIND_FIELDS, RAIL_SCALARS, Rail, Track
 
 __all__ = ["RAIL", "WHEEL", "Parameter", "parse", "parse_list", "names_of", "get", "apply"]
 
-RAIL = tuple(f.name for f in dataclasses.fields(Rail))
+RAIL = RAIL_SCALARS
 #: wheel parameter -> wr.Case field
 WHEEL = {"mass": "wheel_mass", "hertz": "hertz", "load": "load"}
 

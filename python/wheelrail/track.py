@@ -8,6 +8,7 @@ import numpy as np
 
 from . import defaults, errors
 from .checks import invalid as _invalid
+from .laws import CAUSAL_BAND, Law, law_from_c
 from ._native import (ffi, lib, as_double_array, check, check_error, dptr, dptr_out, new_error,
                       receptance_pairs)
 
@@ -26,14 +27,30 @@ class Rail:
     second_moment: float = defaults.TRACK["rail"]["second_moment"]
     kappa: float = defaults.TRACK["rail"]["kappa"]
     eta: float = defaults.TRACK["rail"]["eta"]
+    #: law of E and G (E is then the static modulus; G follows E), see wr.h
+    law: Law = Law()
 
     @classmethod
     def paper(cls) -> "Rail":
         return cls()
 
+    def fill(self, c):
+        """Fill the C wr_rail c."""
+        for name in RAIL_SCALARS:
+            setattr(c, name, float(getattr(self, name)))
+        self.law.fill(c.law)
+
+    @classmethod
+    def from_c(cls, c) -> "Rail":
+        return cls(**{n: getattr(c, n) for n in RAIL_SCALARS}, law=law_from_c(c.law))
+
     @property
     def mass_per_length(self) -> float:
         return self.rho * self.area
+
+
+#: the rail's numbers (every field but its law)
+RAIL_SCALARS = tuple(f.name for f in dataclasses.fields(Rail) if f.name != "law")
 
 
 def _text(ptr) -> str:
@@ -42,11 +59,13 @@ def _text(ptr) -> str:
 
 def _kind_table():
     """The C attachment table (libwr/src/attachment.c), read once: kinds,
-    their parameters with units, their table columns."""
+    their parameters with units, their table columns, their springs."""
     kinds, fields, units, columns = {}, {}, {}, {}
     for k in range(lib.wr_attachment_kind_count()):
         name = _text(lib.wr_attachment_kind_name(k))
         kinds[name] = k
+        KIND_SPRINGS[name] = tuple(_text(lib.wr_attachment_spring_name(k, s))
+                                   for s in range(lib.wr_attachment_spring_count(k)))
         fields[name] = tuple(_text(lib.wr_attachment_param_name(k, i))
                              for i in range(lib.wr_attachment_param_count(k)))
         columns[name] = tuple(_text(lib.wr_attachment_column_name(k, j))
@@ -58,11 +77,28 @@ def _kind_table():
     return kinds, fields, units, columns
 
 
+# KIND_SPRINGS: name -> the C names of its springs ("_pad", "1", "": the
+# suffix of the spring's keys; Python names drop the leading "_").
+KIND_SPRINGS = {}
 # KINDS: name -> C kind; KIND_FIELDS: name -> scalar parameter names (C
 # order); KIND_UNITS: name -> {parameter or column: unit}; KIND_COLUMNS:
 # name -> table columns (empty for kinds without a table).
 KINDS, KIND_FIELDS, KIND_UNITS, KIND_COLUMNS = _kind_table()
 KIND_NAMES = {v: k for k, v in KINDS.items()}
+
+
+def spring_names(kind) -> tuple:
+    """The springs of a kind as Python names: ("pad", "ballast"), ("1", "2"), ("",)."""
+    return tuple(s.lstrip("_") for s in KIND_SPRINGS[kind])
+
+
+def _spring_index(kind, spring) -> int:
+    names = spring_names(kind)
+    key = str(spring).lstrip("_")
+    if key not in names:
+        raise _invalid(f"{kind} attachment: spring {spring!r}: expected one of "
+                       f"{', '.join(repr(n) for n in names) or '(none: it has no spring)'}")
+    return names.index(key)
 
 
 def _real(what, value) -> float:
@@ -101,6 +137,9 @@ class Attachment:
     x: float
     params: tuple  # ((name, value), ...) in the kind's vocabulary
     table: tuple | None = None
+    # ((spring, Law), ...) for the springs not under the hysteretic law, in
+    # the kind's spring order (spring names: spring_names(kind))
+    laws: tuple = ()
 
     def __post_init__(self):
         if not isinstance(self.kind, str) or self.kind not in KIND_FIELDS:
@@ -111,17 +150,51 @@ class Attachment:
         if names != want:
             raise _invalid(f"{self.kind} attachment: parameters {sorted(names)} should be "
                            f"{sorted(want)}")
+        for spring, law in self.laws:
+            _spring_index(self.kind, spring)
+            if not isinstance(law, Law):
+                raise _invalid(f"{self.kind} attachment: law of spring {spring!r} = {law!r}: "
+                               "expected a wheelrail.Law")
         if bool(KIND_COLUMNS[self.kind]) != (self.table is not None):
             raise _invalid(f"{self.kind} attachment: " + (
                 "needs a table of rows (" + ", ".join(KIND_COLUMNS[self.kind]) + ")"
                 if KIND_COLUMNS[self.kind] else "takes no table"))
 
     @classmethod
-    def make(cls, kind: str, x: float, table=None, **params) -> "Attachment":
+    def make(cls, kind: str, x: float, table=None, laws=None, **params) -> "Attachment":
+        """``laws``: {spring: Law} (spring names: spring_names(kind)); springs
+        not named keep the hysteretic law."""
         rows = None if table is None else \
             (_table_rows(kind, table) if KIND_COLUMNS.get(kind) else tuple(table))
         values = tuple(sorted((k, _real(f"{kind} attachment: {k}", v)) for k, v in params.items()))
-        return cls(kind, _real(f"{kind} attachment: x", x), values, rows)
+        att = cls(kind, _real(f"{kind} attachment: x", x), values, rows)
+        for spring, law in (laws or {}).items():
+            att = att.with_law(spring, law)
+        return att
+
+    def law(self, spring="") -> Law:
+        """The law of one spring (Law() when hysteretic)."""
+        key = spring_names(self.kind)[_spring_index(self.kind, spring)]
+        return dict(self.laws).get(key, Law())
+
+    def with_law(self, spring, law: Law, **params) -> "Attachment":
+        """A copy with spring's law replaced (and any parameters given, e.g.
+        the static stiffness k_pad that a constant-loss law comes with)."""
+        if not isinstance(law, Law):
+            raise _invalid(f"{self.kind} attachment: law = {law!r}: expected a wheelrail.Law")
+        names = spring_names(self.kind)
+        key = names[_spring_index(self.kind, spring)]
+        laws = dict(self.laws)
+        laws.pop(key, None)
+        if not law.is_hysteretic:
+            laws[key] = law
+        values = dict(self.params)
+        for k, v in params.items():
+            if k not in values:
+                raise _invalid(f"{self.kind} attachment: no parameter {k!r}")
+            values[k] = _real(f"{self.kind} attachment: {k}", v)
+        return dataclasses.replace(self, params=tuple(sorted(values.items())),
+                                   laws=tuple((n, laws[n]) for n in names if n in laws))
 
     @classmethod
     def sleeper(cls, x, k_pad, eta_pad, m_sleeper, k_ballast, eta_ballast):
@@ -166,6 +239,8 @@ class Attachment:
         values = dict(self.params)
         for i, name in enumerate(KIND_FIELDS[self.kind]):
             c.param[i] = values[name]
+        for spring, law in self.laws:
+            law.fill(c.law[_spring_index(self.kind, spring)])
         if self.table is None:
             return None
         buf = ffi.new("double[]", [v for row in self.table for v in row] or [0.0])
@@ -179,8 +254,7 @@ def _track_config(rail, bay, attachments):
     nothing for wr_track_config_free to release; wr_track_create copies)."""
     cfg = ffi.new("wr_track_config *")
     lib.wr_track_config_init(cfg)
-    for f in dataclasses.fields(Rail):
-        setattr(cfg.rail, f.name, float(getattr(rail, f.name)))
+    rail.fill(cfg.rail)
     cfg.bay = bay
     arr = ffi.new("wr_attachment[]", max(len(attachments), 1))
     keep = [arr]
@@ -192,6 +266,8 @@ def _track_config(rail, bay, attachments):
 
 
 PAPER_PADS = {"stiff": lib.WR_PAD_STIFF, "soft": lib.WR_PAD_SOFT}
+#: Track.paper's damping: the publication's law, or the causal twin of it
+DAMPINGS = ("hysteretic", "causal")
 
 
 class Track:
@@ -232,10 +308,13 @@ class Track:
     # ----------------------------------------------------------- presets
     @classmethod
     def paper(cls, pad: str = "stiff", bay: float = defaults.TRACK["bay"],
-              dampers: bool = False) -> "Track":
-        """One of the publication's 8 tracks (Table 1): wr_track_config_paper."""
+              dampers: bool = False, damping: str = "hysteretic") -> "Track":
+        """One of the publication's 8 tracks (Table 1): wr_track_config_paper.
+        ``damping="causal"`` gives its causal twin (``causal_twin()``)."""
         if pad not in PAPER_PADS:
             raise errors.WrValueError(f"pad = {pad!r}: expected 'stiff' or 'soft'", lib.WR_EINVAL)
+        if damping not in DAMPINGS:
+            raise _invalid(f"damping = {damping!r}: expected one of {', '.join(DAMPINGS)}")
         bay = _real("bay", bay)
         cfg = ffi.new("wr_track_config *")
         lib.wr_track_config_init(cfg)
@@ -243,9 +322,33 @@ class Track:
             raise _invalid(f"bay = {bay}: must be positive and finite")
         name = f"{pad} pad, bay {bay:g} m, {'with' if dampers else 'without'} dampers"
         try:
-            return track_from_config(cfg, name=name)
+            track = track_from_config(cfg, name=name)
         finally:
             lib.wr_track_config_free(cfg)
+        return track.causal_twin() if damping == "causal" else track
+
+    def causal_twin(self, band=CAUSAL_BAND, f_ref=None) -> "Track":
+        """This track with every hysteretic spring and the rail's hysteretic
+        loss replaced by its constant-loss causal twin (Law.constant_loss
+        over ``band`` Hz, matched at ``f_ref``, default the band's geometric
+        centre): wr_track_config_make_causal."""
+        cfg, _keep = self._config()
+        err = new_error()
+        lo, hi = (_real("band", b) for b in band)
+        ref = 0.0 if f_ref is None else _real("f_ref", f_ref)
+        check_error(lib.wr_track_config_make_causal(cfg, lo, hi, ref, err), err)
+        try:
+            return track_from_config(cfg, name=f"{self.name}, causal")
+        finally:
+            lib.wr_track_config_free(cfg)
+
+    @property
+    def is_causal(self) -> bool:
+        """True when no spring and not the rail follows the hysteretic law
+        (measured tables are taken as they are)."""
+        if self.rail.law.is_hysteretic:
+            return False
+        return all(len(a.laws) == len(spring_names(a.kind)) for a in self.attachments)
 
     @property
     def has_dampers(self) -> bool:
@@ -334,7 +437,7 @@ class Track:
 def track_from_config(cfg, name=None) -> Track:
     """The Track of a C ``wr_track_config *`` (from a preset or the file
     reader); the configuration is copied, not kept."""
-    rail = Rail(**{f.name: getattr(cfg.rail, f.name) for f in dataclasses.fields(Rail)})
+    rail = Rail.from_c(cfg.rail)
     atts = [attachment_from_config(cfg.attachments[i]) for i in range(cfg.n_attachments)]
     return Track(rail, cfg.bay, atts, name=name)
 
@@ -346,7 +449,8 @@ def attachment_from_config(c) -> Attachment:
     width = len(KIND_COLUMNS[kind])
     table = [tuple(c.points[r * width + j] for j in range(width))
              for r in range(c.n_points)] if width else None
-    return Attachment.make(kind, c.x, table=table, **params)
+    laws = {n: law_from_c(c.law[s]) for s, n in enumerate(spring_names(kind))}
+    return Attachment.make(kind, c.x, table=table, laws=laws, **params)
 
 
 def free_receptance(rail: Rail, dx, f_hz, kf: float = 0.0, etaf: float = 0.0):
@@ -355,8 +459,7 @@ def free_receptance(rail: Rail, dx, f_hz, kf: float = 0.0, etaf: float = 0.0):
     d = np.ascontiguousarray(np.atleast_1d(as_double_array(dx, "dx")).ravel())
     out = np.empty(d.size, dtype=np.complex128)
     r = ffi.new("wr_rail *")
-    for f in dataclasses.fields(Rail):
-        setattr(r, f.name, float(getattr(rail, f.name)))
+    rail.fill(r)
     err = new_error()
     check_error(lib.wr_rail_free_receptance(r, kf, etaf, TWO_PI * float(f_hz), d.size, dptr(d),
                                             dptr_out(out), ffi.NULL, err), err)

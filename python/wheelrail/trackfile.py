@@ -29,12 +29,13 @@ wr_trackfile.h), which this module calls; writing (``dump_track``) is
 Python.  Unknown keys, missing keys and wrong types are WrValueError
 naming the key and its line.
 """
-import dataclasses
 import tomllib
 
 from . import errors
 from ._native import error_message, ffi, lib, new_error
-from .track import KIND_COLUMNS, KIND_FIELDS, KIND_UNITS, Rail, Track, track_from_config
+from .laws import LAW_COLUMNS, LAW_PARAMS, LAW_UNITS
+from .track import (KIND_COLUMNS, KIND_FIELDS, KIND_SPRINGS, KIND_UNITS, RAIL_SCALARS, Track,
+                    spring_names, track_from_config)
 
 # Longest file read, as the C reader (wr_track_config_load): a track or
 # layout file is a few kB; this stops /dev/zero or a wrong path early.
@@ -118,8 +119,8 @@ def toml_string(text: str) -> str:
 def dump_track(track: Track) -> str:
     """The track as TOML text that load_track reads back to an equal track."""
     lines = [f"name = {toml_string(track.name)}", "", "[rail]"]
-    lines += [_line(f.name, getattr(track.rail, f.name), RAIL_UNITS[f.name])
-              for f in dataclasses.fields(Rail)]
+    lines += [_line(name, getattr(track.rail, name), RAIL_UNITS[name]) for name in RAIL_SCALARS]
+    lines += _law_lines(track.rail.law, "", rail=True)
     lines += ["", "[cell]", _line("bay", track.bay, "m")]
     for a in track.attachments:
         units = KIND_UNITS[a.kind]
@@ -128,4 +129,22 @@ def dump_track(track: Track) -> str:
         for j, col in enumerate(KIND_COLUMNS[a.kind]):
             values = ", ".join(repr(row[j]) for row in a.table)
             lines.append(f"{col} = [{values}]  # {units[col]}")
+        for spring, suffix in zip(spring_names(a.kind), KIND_SPRINGS[a.kind]):
+            lines += _law_lines(a.law(spring), suffix)
     return "\n".join(lines) + "\n"
+
+
+def _law_lines(law, suffix, rail=False):
+    """The keys of a non-hysteretic law (none for the hysteretic default,
+    so the publication's files are unchanged): law<suffix> = "name", each
+    parameter<suffix>, each branch column<suffix> as an array."""
+    if law.is_hysteretic:
+        return []
+    units = {u: ("Pa" if rail and u == "N/m" else u) for u in LAW_UNITS[law.name].values()}
+    out = [f'law{suffix} = "{law.name}"']
+    out += [_line(n + suffix, law.get(n), units[LAW_UNITS[law.name][n]])
+            for n in LAW_PARAMS[law.name]]
+    for j, col in enumerate(LAW_COLUMNS[law.name]):
+        values = ", ".join(repr(b[j]) for b in law.branches)
+        out.append(f"{col}{suffix} = [{values}]  # {units[LAW_UNITS[law.name][col]]}")
+    return out

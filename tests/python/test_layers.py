@@ -17,7 +17,7 @@ PKG = os.path.dirname(wheelrail.__file__)
 # be placed here, which is where its layer is decided.
 LAYERS = [
     ("binding", ["_wr", "errors", "memory", "_native", "checks", "atomicfile", "defaults"]),
-    ("model", ["track", "params", "vehicle"]),
+    ("model", ["laws", "track", "params", "vehicle"]),
     ("solvers", ["spectra", "roughness", "defects", "green", "impacts", "contact", "finite", "decay",
                  "critical", "features", "quantities", "impactref", "multiwheel_linear", "train"]),
     ("files", ["trackfile", "finitefile", "fitdata", "fitfiles", "defectfile", "vehiclefile"]),

@@ -5,7 +5,6 @@ Track.to_toml output, and the same accept/reject decision on bad files and
 on every truncation and line deletion of an example file.  The last test
 checks that the reader refuses the rest of TOML with a clear message.
 """
-import dataclasses
 import glob
 import os
 
@@ -13,7 +12,7 @@ import pytest
 
 import wheelrail as wr
 from wheelrail._native import ffi, lib, error_message
-from wheelrail.track import KIND_FIELDS, KINDS, Rail
+from wheelrail.track import KIND_FIELDS, KINDS, Rail, attachment_from_config
 from wheelrail.trackfile import load_track
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -40,9 +39,8 @@ def py_parse(text: bytes, tmp_path):
 
 def same_track(cfg, track):
     """The C configuration describes the same track as the Python Track."""
-    for f in dataclasses.fields(Rail):
-        if getattr(cfg.rail, f.name) != getattr(track.rail, f.name):
-            return False
+    if Rail.from_c(cfg.rail) != track.rail:
+        return False
     if cfg.bay != track.bay or cfg.n_attachments != len(track.attachments):
         return False
     c_atts = sorted((cfg.attachments[i] for i in range(cfg.n_attachments)), key=lambda a: a.x)
@@ -54,6 +52,8 @@ def same_track(cfg, track):
                 return False
         rows = [tuple(c.points[3 * r + j] for j in range(3)) for r in range(c.n_points)]
         if a.table is not None and rows != list(a.table):
+            return False
+        if attachment_from_config(c).laws != a.laws:
             return False
     return True
 

@@ -22,6 +22,42 @@ typedef struct wr_error {
 
 const char *wr_strerror(int status);
 
+typedef enum wr_law_type {
+    WR_LAW_HYSTERETIC = ...,
+    WR_LAW_VISCOUS = ...,
+    WR_LAW_PRONY = ...,
+    WR_LAW_ZENER = ...
+} wr_law_type;
+
+#define WR_LAW_MAX_PARAMS ...
+#define WR_LAW_MAX_BRANCHES ...
+typedef struct wr_law {
+    int type;
+    int n_branches;
+    double param[...];
+    double k_branch[...];
+    double tau_branch[...];
+    int lossless;
+} wr_law;
+
+int wr_law_count(void);
+const char *wr_law_name(int type);
+int wr_law_lookup(const char *name);
+int wr_law_param_count(int type);
+const char *wr_law_param_name(int type, int i);
+const char *wr_law_param_unit(int type, int i);
+int wr_law_column_count(int type);
+const char *wr_law_column_name(int type, int j);
+const char *wr_law_column_unit(int type, int j);
+wr_law wr_law_hysteretic(void);
+wr_law wr_law_viscous(double c);
+wr_law wr_law_zener(double k_inf, double tau, double alpha);
+int wr_law_prony(wr_law *law, int n, const double *k, const double *tau);
+int wr_law_check(const wr_law *law, double k, const char *where, wr_error *err);
+int wr_law_stiffness(const wr_law *law, double k, double eta, double omega, double out[2]);
+int wr_law_constant_loss(double k, double eta, double f_lo, double f_hi, double f_ref,
+                         wr_law *law, double *k0, double *ripple, wr_error *err);
+
 typedef struct wr_rail {
     double E;
     double G;
@@ -30,6 +66,7 @@ typedef struct wr_rail {
     double second_moment;
     double kappa;
     double eta;
+    wr_law law;
 } wr_rail;
 
 typedef enum wr_attachment_kind {
@@ -41,12 +78,14 @@ typedef enum wr_attachment_kind {
 } wr_attachment_kind;
 
 #define WR_ATTACHMENT_MAX_PARAMS ...
+#define WR_ATTACHMENT_MAX_SPRINGS ...
 typedef struct wr_attachment {
     int kind;
     double x;
     double param[...];
     size_t n_points;
     const double *points;
+    wr_law law[...];
 } wr_attachment;
 
 int wr_attachment_kind_count(void);
@@ -61,6 +100,10 @@ int wr_attachment_column_count(int kind);
 const char *wr_attachment_column_name(int kind, int j);
 const char *wr_attachment_column_unit(int kind, int j);
 int wr_attachment_mass_count(int kind);
+int wr_attachment_spring_count(int kind);
+const char *wr_attachment_spring_name(int kind, int s);
+int wr_attachment_spring_index(int kind, const char *name);
+int wr_attachment_spring_params(int kind, int s, int *k_index, int *eta_index);
 int wr_attachment_check(const wr_attachment *a, const char *where, wr_error *err);
 int wr_attachment_stiffness(const wr_attachment *a, double omega, double out[2]);
 
@@ -78,6 +121,8 @@ void wr_track_config_init(wr_track_config *cfg);
 int wr_track_config_paper(wr_track_config *cfg, int pad, double bay, int dampers);
 int wr_track_config_add(wr_track_config *cfg, const wr_attachment *a);
 int wr_track_config_check(const wr_track_config *cfg, wr_error *err);
+int wr_track_config_make_causal(wr_track_config *cfg, double f_lo, double f_hi, double f_ref,
+                                wr_error *err);
 
 typedef struct wr_track wr_track;
 wr_track *wr_track_create(const wr_track_config *cfg, wr_error *err);
