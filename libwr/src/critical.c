@@ -42,7 +42,7 @@ int wr_track_critical_speed(const wr_track *track, double *v_cr, double *f_hz, w
     /* the undamped dispersion: rail loss ~0 (it must stay > 0), attachments 0 */
     if ((st = wr_track_get_config(track, &cfg)))
         return wr__err(err, st, "out of memory copying the track's configuration");
-    cfg.rail.eta = 1e-9;
+    wr__rail_make_lossless(&cfg.rail, 1e-9);
     for (i = 0; i < cfg.n_attachments; i++)
         wr__attachment_make_lossless(&cfg.attachments[i], 0.0);
     lossless = wr_track_create(&cfg, err);

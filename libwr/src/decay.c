@@ -309,7 +309,7 @@ int wr_decay_bloch(const wr_track *track, size_t nf, const double *omega, double
             st = wr__err(err, WR_ENOMEM, "out of memory copying the track");
             goto done;
         }
-        twin_cfg.rail.eta = WR_DECAY_TWIN_ETA;
+        wr__rail_make_lossless(&twin_cfg.rail, WR_DECAY_TWIN_ETA);
         for (i = 0; i < twin_cfg.n_attachments; i++)
             wr__attachment_make_lossless(&twin_cfg.attachments[i], WR_DECAY_TWIN_ETA);
         twin = wr_track_create(&twin_cfg, err);

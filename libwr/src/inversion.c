@@ -63,6 +63,10 @@ void wr__inversion_init(wr__inversion *inv, const wr_rail *rail, const wr_grid_c
 void wr__tail_constants(const wr_rail *r, double *c, double *cs)
 {
     double kGS = r->kappa * r->G * r->area, m = r->rho * r->area;
+    /* beyond f_max a causal rail is at its instantaneous modulus, which
+     * sets the wave front (the hysteretic law's |K| is the same at all w) */
+    if (r->law.type != WR_LAW_HYSTERETIC)
+        kGS *= wr__law_instant(&r->law, r->E) / r->E;
     *c = 1.0 / (2.0 * sqrt(kGS * m));
     *cs = sqrt(kGS / m);
 }

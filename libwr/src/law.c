@@ -294,6 +294,12 @@ double wr__law_instant(const wr_law *law, double k)
     return s->instant ? s->instant(law, k) : HUGE_VAL;
 }
 
+void wr__rail_make_lossless(wr_rail *r, double eta)
+{
+    r->eta = eta;
+    r->law.lossless = r->law.type != WR_LAW_HYSTERETIC;
+}
+
 void wr__rail_moduli(const wr_rail *r, double omega, wr_cplx *EI, wr_cplx *kGS)
 {
     wr_cplx ratio;

@@ -60,6 +60,9 @@ wr_cplx wr__law_K(const wr_law *law, double k, double eta, double omega);
 /* The instantaneous (omega -> inf) stiffness of a law, or k for the
  * hysteretic law (whose |K| is constant): what sets a rail's wave front. */
 double wr__law_instant(const wr_law *law, double k);
+/* The rail of a loss-free twin: loss factor eta, and a causal law keeps
+ * only its storage modulus Re E(omega) (with loss eta). */
+void wr__rail_make_lossless(wr_rail *r, double eta);
 /* The rail's complex EI and kGS at omega under its law. */
 void wr__rail_moduli(const wr_rail *r, double omega, wr_cplx *EI, wr_cplx *kGS);
 

@@ -1,0 +1,133 @@
+"""Damping laws (law.c): passivity, Hermitian symmetry, the constant-loss
+causal twin, and the causal receptance's time functions."""
+import numpy as np
+import pytest
+
+import wheelrail as wr
+from wheelrail.laws import Law
+
+F = np.geomspace(1.0, 5000.0, 50)
+
+
+@pytest.mark.parametrize("law,k", [(Law.viscous(5e4), 3e8), (Law.zener(9e8, 1e-3, 0.4), 3e8),
+                                   (Law.prony([1e8, 2e8], [1e-4, 1e-2]), 3e8)])
+def test_causal_laws_are_hermitian_passive_and_static(law, k):
+    K = law.stiffness(k, F)
+    np.testing.assert_allclose(law.stiffness(k, -F), np.conj(K), rtol=1e-15)
+    assert np.all(K.imag > 0)  # passive: Im K >= 0 for omega > 0
+    assert law.stiffness(k, 0.0)[0] == k  # K(0) = k, real
+
+
+def test_zener_matches_its_closed_form():
+    k, kinf, tau, a = 1e8, 4e8, 2e-3, 0.5
+    w = 2 * np.pi * F
+    z = (1j * w * tau) ** a  # principal branch: the Hermitian one for w > 0
+    np.testing.assert_allclose(Law.zener(kinf, tau, a).stiffness(k, F), (k + kinf * z) / (1 + z),
+                               rtol=1e-12)
+
+
+@pytest.mark.parametrize("law,msg", [
+    (Law.zener(1e8, 1e-3, 0.4), r"k_inf = 1e\+08 N/m: must be >= the static stiffness"),
+    (Law.zener(9e8, 1e-3, 1.0), r"alpha = 1: fractional order must be in \(0, 1\)"),
+    (Law.viscous(-1.0), r"c = -1: must be >= 0"),
+    (Law.prony([-1e6], [1e-3]), r"k_branch\[0\] = -1e\+06: must be >= 0"),
+    (Law.prony([1e6], [0.0]), r"tau_branch\[0\] = 0: must be positive")])
+def test_non_passive_laws_are_refused_naming_the_parameter(law, msg):
+    a = wr.Attachment.sleeper(0.0, 3e8, 0.3, 131.0, 4e7, 0.6).with_law("pad", law)
+    with pytest.raises(wr.WrValueError, match=msg):
+        wr.Track(wr.Rail(), 0.6, [a])
+
+
+def test_constant_loss_holds_eta_over_the_band_and_stiffens_as_kramers_kronig_says():
+    for eta in (0.25, 0.3, 0.35, 0.6):
+        k0, law = Law.constant_loss(3e8, eta)
+        f = np.geomspace(20.0, 5000.0, 300)
+        K = law.stiffness(k0, f)
+        assert np.abs(K.imag / K.real / eta - 1).max() <= 0.02
+        # matched at the band's geometric centre: K = k (1 + i eta) there
+        Kref = law.stiffness(k0, np.sqrt(20.0 * 5000.0))[0]
+        assert Kref.real == pytest.approx(3e8, rel=1e-12)
+        assert abs(Kref) == pytest.approx(3e8 * np.hypot(1, eta), rel=0.01)
+        # constant loss => |K| ~ f^(2 atan(eta)/pi): x1.53 per decade at 0.3
+        slope = np.polyfit(np.log10(f[50:250]), np.log10(np.abs(K[50:250])), 1)[0]
+        assert slope == pytest.approx(2 * np.arctan(eta) / np.pi, rel=0.03)
+        assert k0 < 3e8
+    with pytest.raises(wr.WrValueError, match="eta = 0"):
+        Law.constant_loss(3e8, 0.0)
+
+
+def test_the_causal_twin_of_a_paper_track():
+    hyst = wr.Track.paper("stiff", 0.544, True)
+    causal = wr.Track.paper("stiff", 0.544, True, damping="causal")
+    assert causal.is_causal and not hyst.is_causal
+    assert wr.Track.paper("stiff", 0.544, True, damping="hysteretic").receptance(0, 0, F).tobytes() \
+        == hyst.receptance(0, 0, F).tobytes()
+    # K of every spring equals the hysteretic one at the reference frequency
+    f_ref = np.sqrt(20.0 * 5000.0)
+    for i in range(len(hyst.attachments)):
+        a, b = hyst.attachment_stiffness(i, f_ref), causal.attachment_stiffness(i, f_ref)
+        assert abs(b[0] / a[0] - 1) < 0.02
+    # the statics are softer (k0 < k), every law round-trips through the C table
+    assert causal.receptance(0, 0, 0.0).real > hyst.receptance(0, 0, 0.0).real
+    again = wr.Track(causal.rail, causal.bay, causal.attachments)
+    assert again.receptance(0.1, 0.2, F).tobytes() == causal.receptance(0.1, 0.2, F).tobytes()
+    with pytest.raises(wr.WrValueError, match="damping = 'x'"):
+        wr.Track.paper("stiff", damping="x")
+
+
+def test_decay_rate_and_critical_speed_work_on_causal_tracks():
+    # loss-free twin of a causal law: its storage stiffness Re K(omega);
+    # the twin is softer than the hysteretic track below f_ref, so slower
+    causal = wr.Track.paper("soft", 0.594, True, damping="causal")
+    hyst = wr.Track.paper("soft", 0.594, True)
+    assert 0.7 * hyst.critical_speed() < causal.critical_speed() < hyst.critical_speed()
+    d, dh = causal.decay_rate([250.0, 1000.0]), hyst.decay_rate([250.0, 1000.0])
+    # the decay rates of the two tracks agree to within a factor of two here
+    assert np.all(np.abs(np.log(d.decay_rate_db_per_m / dh.decay_rate_db_per_m)) < np.log(2))
+
+
+def _energy_before_zero(track):
+    x = track.bay / 2
+    t, g = wr.Green(track, x, x, period=1.0, f_max=20000).samples()
+    return np.sum(g[t < 0] ** 2) / np.sum(g ** 2)
+
+
+@pytest.mark.parametrize("pad", ["stiff", "soft"])
+def test_a_causal_receptance_has_a_causal_green_function(pad):
+    # hysteretic: 1.5e-2 and 1.2e-2 of the energy before the load
+    assert _energy_before_zero(wr.Track.paper(pad, 0.544, damping="causal")) <= 1e-8
+    assert _energy_before_zero(wr.Track.paper(pad, 0.544)) > 1e-3
+
+
+def _static_bias(track, memory):
+    xs = np.linspace(0, track.bay, 17)[:-1]
+    G0 = np.mean(track.receptance(xs, xs, 0.0).real)
+    k = wr.Kernel(track, speed=1.0, step=0.002, memory=memory, f_max=5000)
+    return np.mean(k.static_sum) / G0 - 1
+
+
+def test_the_causal_kernel_sums_to_the_static_receptance():
+    # 0.5 s: the twin's slowest creep (tens of ms) has died out; the
+    # hysteretic table is +41 % above G(0) at the same settings
+    assert abs(_static_bias(wr.Track.paper("stiff", 0.544, damping="causal"), 0.5)) < 1e-3
+    assert _static_bias(wr.Track.paper("stiff", 0.544), 0.5) > 0.05
+
+
+def test_the_retransform_of_the_causal_green_function_is_the_receptance():
+    # the publication's Figure 7 check at mid-span, median over 1-2.5 kHz:
+    # hysteretic 18 %, the causal twin 0.4 %
+    for damping, lo, hi in (("causal", 0, 0.01), ("hysteretic", 0.05, 1.0)):
+        t = wr.Track.paper("stiff", 0.544, damping=damping)
+        f = np.geomspace(1000.0, 2500.0, 40)
+        g = wr.Green(t, 0.272, 0.272, period=1.0, f_max=20000)
+        err = np.median(np.abs(g.retransform(f) / t.receptance(0.272, 0.272, f) - 1))
+        assert lo <= err < hi, (damping, err)
+
+
+def test_sensitivity_names_cover_a_law_by_scaling_its_spring():
+    causal = wr.Track.paper("stiff", 0.544, damping="causal")
+    from wheelrail import params
+    p = params.parse("sleeper.k_pad", causal)
+    t2, _ = params.apply(causal, [(p, 1.1)])
+    a, b = causal.attachment_stiffness(0, 300.0)[0], t2.attachment_stiffness(0, 300.0)[0]
+    assert abs(b) > abs(a)
