@@ -21,7 +21,12 @@
 
 /* Attachment keys over all kinds: "kind", "x", then every parameter and
  * table column of the attachment table (attachment.c), each name once. */
-#define VOCAB_MAX (2 + 8 * (WR_ATTACHMENT_MAX_PARAMS + 3))
+#define VOCAB_MAX (2 + 8 * (WR_ATTACHMENT_MAX_PARAMS + 3) + \
+                   8 * WR_ATTACHMENT_MAX_SPRINGS * (1 + 4 * (WR_LAW_MAX_PARAMS + 2)))
+/* Longest composed key (a law parameter or column and a spring's suffix). */
+#define NAME_MAX_LEN 40
+/* Keys of the rail's law: "law" and every law parameter and column. */
+#define RAIL_LAW_MAX (1 + 8 * (WR_LAW_MAX_PARAMS + 2))
 enum { F_KIND, F_X };
 
 static const char *const rail_name[7] = {"E", "G", "rho", "area", "second_moment", "kappa", "eta"};
@@ -61,10 +66,17 @@ typedef struct parser {
     value att_kind_val;     /* the kind as given (for messages) */
     int n_vocab;
     const char *vocab[VOCAB_MAX];
+    char names[VOCAB_MAX][NAME_MAX_LEN]; /* storage of the composed keys */
+    unsigned char deferred[VOCAB_MAX];   /* law keys: checked when the table ends */
     unsigned char att_seen[VOCAB_MAX];
     double att_val[VOCAB_MAX];
     value att_arr[VOCAB_MAX]; /* array-valued keys */
     size_t att_key_line[VOCAB_MAX];
+    int n_rail_law;         /* the rail's law keys, their values and lines */
+    const char *rail_law[RAIL_LAW_MAX];
+    unsigned char rail_law_seen[RAIL_LAW_MAX];
+    value rail_law_val[RAIL_LAW_MAX];
+    size_t rail_law_line[RAIL_LAW_MAX];
     double *arr;            /* numbers of the current attachment's arrays */
     size_t arr_n, arr_cap;
 } parser;
@@ -82,6 +94,48 @@ static int vocab_index(parser *p, const char *name, size_t len, int add)
     return p->n_vocab++;
 }
 
+/* Add name + suffix (a law key of a spring) as a deferred key; its index. */
+static int add_composed(parser *p, const char *name, const char *suffix)
+{
+    char *buf = p->names[p->n_vocab < VOCAB_MAX ? p->n_vocab : 0];
+    int k;
+    snprintf(buf, NAME_MAX_LEN, "%s%s", name, suffix);
+    k = vocab_index(p, buf, strlen(buf), 0);
+    if (k < 0)
+        k = vocab_index(p, buf, strlen(buf), 1);
+    if (k >= 0)
+        p->deferred[k] = 1;
+    return k;
+}
+
+/* The law keys of every spring of every kind, and those of the rail. */
+static void build_law_vocab(parser *p)
+{
+    int kind, s, t, i, r;
+    for (kind = 0; kind < wr_attachment_kind_count(); kind++)
+        for (s = 0; s < wr_attachment_spring_count(kind); s++) {
+            const char *sfx = wr_attachment_spring_name(kind, s);
+            add_composed(p, "law", sfx);
+            for (t = 0; t < wr_law_count(); t++) {
+                for (i = 0; i < wr_law_param_count(t); i++)
+                    add_composed(p, wr_law_param_name(t, i), sfx);
+                for (i = 0; i < wr_law_column_count(t); i++)
+                    add_composed(p, wr_law_column_name(t, i), sfx);
+            }
+        }
+    p->rail_law[p->n_rail_law++] = "law";
+    for (t = 0; t < wr_law_count(); t++)
+        for (i = 0; i < wr_law_param_count(t) + wr_law_column_count(t); i++) {
+            const char *n = i < wr_law_param_count(t) ? wr_law_param_name(t, i)
+                                                      : wr_law_column_name(t, i - wr_law_param_count(t));
+            for (r = 0; r < p->n_rail_law; r++)
+                if (strcmp(p->rail_law[r], n) == 0)
+                    break;
+            if (r == p->n_rail_law && r < RAIL_LAW_MAX)
+                p->rail_law[p->n_rail_law++] = n;
+        }
+}
+
 static void build_vocab(parser *p)
 {
     int kind, i;
@@ -97,6 +151,7 @@ static void build_vocab(parser *p)
             vocab_index(p, n, strlen(n), 1);
         }
     }
+    build_law_vocab(p);
 }
 
 /* 1 if key is a table column of some kind. */
@@ -723,6 +778,174 @@ static int gather_columns(parser *p, int idx, int kind, double **out, size_t *n)
     return WR_OK;
 }
 
+/* ---------------------------------------------------------------- laws */
+
+/* Where a law's keys are read from: an attachment (key = name + the
+ * spring's suffix, in the vocabulary) or the rail (its own key list). */
+typedef struct law_src {
+    int rail;
+    const char *suffix;
+    const char *where; /* "attachment[3]" or "rail" */
+} law_src;
+
+/* The value of key `name` of the law source, or NULL when not given;
+ * *line is the key's line. */
+static const value *law_value(parser *p, const law_src *src, const char *name, char *key,
+                              size_t *line)
+{
+    int k;
+    snprintf(key, NAME_MAX_LEN, "%s%s", name, src->suffix);
+    if (src->rail) {
+        for (k = 0; k < p->n_rail_law; k++)
+            if (strcmp(p->rail_law[k], key) == 0 && p->rail_law_seen[k]) {
+                *line = p->rail_law_line[k];
+                return &p->rail_law_val[k];
+            }
+        return NULL;
+    }
+    k = vocab_index(p, key, strlen(key), 0);
+    if (k < 0 || !p->att_seen[k])
+        return NULL;
+    *line = p->att_key_line[k];
+    return &p->att_arr[k];
+}
+
+/* "hysteretic, viscous, ..." into buf. */
+static const char *law_list(char *buf, size_t size)
+{
+    size_t used = 0;
+    int t;
+    buf[0] = '\0';
+    for (t = 0; t < wr_law_count(); t++) {
+        int w = snprintf(buf + used, size - used, "%s\"%s\"", t ? ", " : "", wr_law_name(t));
+        if (w > 0 && (size_t)w < size - used)
+            used += (size_t)w;
+    }
+    return buf;
+}
+
+/* The law type named by the source's law key (hysteretic when absent). */
+static int law_type(parser *p, const law_src *src, int *type)
+{
+    char sb[SHOW_BUF], key[NAME_MAX_LEN], list[WR_ERRMSG_SIZE];
+    size_t line = p->line;
+    const value *v = law_value(p, src, "law", key, &line);
+    *type = WR_LAW_HYSTERETIC;
+    if (!v)
+        return WR_OK;
+    if (v->type == V_STRING && v->str_len <= KIND_BUF && strlen(v->str) == v->str_len)
+        *type = wr_law_lookup(v->str);
+    else
+        *type = -1;
+    if (*type < 0) {
+        p->line = line;
+        return fail(p, "%s.%s = %s: expected one of %s", src->where, key, show(v, sb),
+                    law_list(list, sizeof list));
+    }
+    return WR_OK;
+}
+
+/* A law's scalar parameter from its key. */
+static int law_number(parser *p, const law_src *src, const char *name, int t, double *out)
+{
+    char sb[SHOW_BUF], key[NAME_MAX_LEN];
+    size_t line = p->line;
+    const value *v = law_value(p, src, name, key, &line);
+    if (!v)
+        return fail(p, "%s: missing key %s (a %s law takes it)", src->where, key, wr_law_name(t));
+    p->line = line;
+    if (v->type != V_NUMBER)
+        return fail(p, "%s.%s = %s: expected a number", src->where, key, show(v, sb));
+    if (!wr__finite(v->num))
+        return fail(p, "%s.%s = %s: must be finite", src->where, key, show(v, sb));
+    *out = v->num;
+    return WR_OK;
+}
+
+/* The law's branch columns: arrays of equal length, 1 .. WR_LAW_MAX_BRANCHES. */
+static int law_columns(parser *p, const law_src *src, int t, wr_law *law)
+{
+    char sb[SHOW_BUF], key[NAME_MAX_LEN];
+    int j, r;
+    for (j = 0; j < wr_law_column_count(t); j++) {
+        size_t line = p->line;
+        const value *v = law_value(p, src, wr_law_column_name(t, j), key, &line);
+        if (!v)
+            return fail(p, "%s: missing key %s (a %s law takes it)", src->where, key,
+                        wr_law_name(t));
+        p->line = line;
+        if (v->type != V_ARRAY)
+            return fail(p, "%s.%s = %s: expected an array of numbers", src->where, key,
+                        show(v, sb));
+        if (v->arr_len < 1 || v->arr_len > WR_LAW_MAX_BRANCHES ||
+            (j > 0 && (int)v->arr_len != law->n_branches))
+            return fail(p, "%s.%s has %zu values: a %s law needs 1 .. %d branches, the same "
+                        "number in each column", src->where, key, v->arr_len, wr_law_name(t),
+                        WR_LAW_MAX_BRANCHES);
+        law->n_branches = (int)v->arr_len;
+        for (r = 0; r < law->n_branches; r++) {
+            double x = p->arr[v->arr_off + (size_t)r];
+            if (!wr__finite(x))
+                return fail(p, "%s.%s[%d] = %g: must be finite", src->where, key, r, x);
+            (j ? law->tau_branch : law->k_branch)[r] = x;
+        }
+    }
+    return WR_OK;
+}
+
+/* The law of a source of type t from its keys. */
+static int read_law(parser *p, const law_src *src, int t, wr_law *law)
+{
+    int i, st;
+    *law = wr_law_hysteretic();
+    law->type = t;
+    for (i = 0; i < wr_law_param_count(t); i++)
+        if ((st = law_number(p, src, wr_law_param_name(t, i), t, &law->param[i])))
+            return st;
+    return law_columns(p, src, t, law);
+}
+
+/* Mark in want the keys of a law of type t with this suffix (1: required)
+ * and the law key itself (2: optional). */
+static void want_law_keys(parser *p, const char *suffix, int t, unsigned char *want)
+{
+    char key[NAME_MAX_LEN];
+    int i, k;
+    snprintf(key, sizeof key, "law%s", suffix);
+    if ((k = vocab_index(p, key, strlen(key), 0)) >= 0)
+        want[k] = 2;
+    for (i = 0; i < wr_law_param_count(t) + wr_law_column_count(t); i++) {
+        const char *n = i < wr_law_param_count(t) ? wr_law_param_name(t, i)
+                                                  : wr_law_column_name(t, i - wr_law_param_count(t));
+        snprintf(key, sizeof key, "%s%s", n, suffix);
+        if ((k = vocab_index(p, key, strlen(key), 0)) >= 0)
+            want[k] = 1;
+    }
+}
+
+/* The rail's law from the keys of [rail], when the section ends. */
+static int finish_rail(parser *p)
+{
+    law_src src = {1, "", "rail"};
+    int t, st;
+    size_t line = p->line;
+    if ((st = law_type(p, &src, &t)))
+        return st;
+    if (t != WR_LAW_HYSTERETIC && (st = read_law(p, &src, t, &p->cfg.rail.law)))
+        return st;
+    if (t == WR_LAW_HYSTERETIC) {
+        int k;
+        for (k = 1; k < p->n_rail_law; k++)
+            if (p->rail_law_seen[k]) {
+                p->line = p->rail_law_line[k];
+                return fail(p, "rail.%s: the rail's law is hysteretic (no rail.law key): it "
+                            "takes no law parameters", p->rail_law[k]);
+            }
+    }
+    p->line = line;
+    return WR_OK;
+}
+
 /* Check the current attachment table and store it. */
 static int finish_attachment(parser *p)
 {
@@ -730,8 +953,10 @@ static int finish_attachment(parser *p)
     wr_attachment a;
     char list[WR_ERRMSG_SIZE], kinds[WR_ERRMSG_SIZE];
     unsigned char want[VOCAB_MAX];
+    char where[32];
+    int types[WR_ATTACHMENT_MAX_SPRINGS];
     size_t used = 0;
-    int k, st, idx = p->n_att - 1, kind = p->att_kind, np, nc;
+    int k, s, st, idx = p->n_att - 1, kind = p->att_kind, np, nc;
     size_t line = p->line;
     const char *kn;
     p->line = p->att_line;
@@ -756,6 +981,14 @@ static int finish_attachment(parser *p)
     for (k = 0; k < nc; k++)
         want[vocab_index(p, wr_attachment_column_name(kind, k),
                          strlen(wr_attachment_column_name(kind, k)), 0)] = 1;
+    snprintf(where, sizeof where, "attachment[%d]", idx);
+    for (s = 0; s < wr_attachment_spring_count(kind); s++) {
+        law_src src = {0, wr_attachment_spring_name(kind, s), where};
+        if ((st = law_type(p, &src, &types[s])))
+            return st;
+        want_law_keys(p, src.suffix, types[s], want);
+    }
+    p->line = p->att_line;
     list[0] = '\0';
     for (k = 0; k < p->n_vocab; k++)
         if (p->att_seen[k] && !want[k]) {
@@ -764,7 +997,7 @@ static int finish_attachment(parser *p)
                         "documented in wr_trackfile.h)", idx, kn, p->vocab[k], kn);
         }
     for (k = 0; k < p->n_vocab; k++)
-        if (want[k] && !p->att_seen[k]) {
+        if (want[k] == 1 && !p->att_seen[k]) {
             int w = snprintf(list + used, sizeof list - used, "%s%s", used ? ", " : "",
                              p->vocab[k]);
             if (w > 0 && (size_t)w < sizeof list - used)
@@ -785,6 +1018,12 @@ static int finish_attachment(parser *p)
     for (k = 0; k < np; k++)
         a.param[k] = p->att_val[vocab_index(p, wr_attachment_param_name(kind, k),
                                             strlen(wr_attachment_param_name(kind, k)), 0)];
+    for (s = 0; s < wr_attachment_spring_count(kind); s++) {
+        law_src src = {0, wr_attachment_spring_name(kind, s), where};
+        if (types[s] != WR_LAW_HYSTERETIC && (st = read_law(p, &src, types[s], &a.law[s])))
+            return st;
+    }
+    p->line = p->att_line;
     if (nc) {
         double *pts = NULL;
         size_t n = 0;
@@ -846,8 +1085,17 @@ static int key_value(parser *p)
                 p->seen_rail |= 1u << k;
                 return number(p, "rail", rail_name[k], &v, rail_field(&p->cfg.rail, k));
             }
+        for (k = 0; k < p->n_rail_law; k++)
+            if (key_is(key, len, p->rail_law[k])) {
+                if (p->rail_law_seen[k])
+                    return fail(p, "rail.%s is given twice", p->rail_law[k]);
+                p->rail_law_seen[k] = 1;
+                p->rail_law_val[k] = v;
+                p->rail_law_line[k] = key_line;
+                return WR_OK; /* checked when [rail] ends */
+            }
         return fail(p, "unknown key %.*s in [rail] (expected E, G, rho, area, second_moment, "
-                    "kappa, eta)", KEYNAME);
+                    "kappa, eta, and law with its parameters)", KEYNAME);
     case SEC_CELL:
         if (key_is(key, len, "bay")) {
             if (p->seen_cell)
@@ -878,7 +1126,7 @@ static int key_value(parser *p)
         /* Arrays, and any value of a table column's key, are checked when
          * the table ends and the kind is known. */
         p->att_arr[k] = v;
-        if (v.type == V_ARRAY || is_column(key, len))
+        if (v.type == V_ARRAY || is_column(key, len) || p->deferred[k])
             return WR_OK;
         {
             char where[32];
@@ -896,6 +1144,8 @@ static int header(parser *p)
     int st, array = at(p, 1) == '[';
     char b[16];
     if (p->section == SEC_ATT && (st = finish_attachment(p)))
+        return st;
+    if (p->section == SEC_RAIL && (st = finish_rail(p)))
         return st;
     p->i += array ? 2 : 1;
     skip_ws(p);
@@ -964,6 +1214,8 @@ static int parse_text(parser *p)
             return st;
     }
     if (p->section == SEC_ATT && (st = finish_attachment(p)))
+        return st;
+    if (p->section == SEC_RAIL && (st = finish_rail(p)))
         return st;
     if (!p->have_cell)
         return wr__err(p->err, WR_EINVAL, "missing [cell] table with bay = <m>");

@@ -131,3 +131,32 @@ def test_sensitivity_names_cover_a_law_by_scaling_its_spring():
     t2, _ = params.apply(causal, [(p, 1.1)])
     a, b = causal.attachment_stiffness(0, 300.0)[0], t2.attachment_stiffness(0, 300.0)[0]
     assert abs(b) > abs(a)
+
+
+def test_every_law_round_trips_through_a_track_file():
+    causal = wr.Track.paper("stiff", 0.544, True, damping="causal")
+    damper = causal.attachments[1].with_law("1", Law.zener(9e7, 1e-3, 0.4)) \
+        .with_law("2", Law.viscous(300.0))
+    spring = wr.Attachment.spring(0.1, 1e6, 0.1).with_law("", Law.zener(2e6, 1e-3, 0.5))
+    t = wr.Track(causal.rail, causal.bay, [causal.attachments[0], damper, spring])
+    back = wr.trackfile.parse_track(t.to_toml())
+    assert back.rail == t.rail and back.attachments == t.attachments
+    # the publication's files carry no law key (hysteretic stays the default)
+    assert "law" not in wr.Track.paper("stiff").to_toml()
+
+
+@pytest.mark.parametrize("extra,msg", [
+    ('law_pad = "foo"', r'law_pad = "foo": expected one of "hysteretic", "viscous"'),
+    ("c_pad = 3.0", "unknown key c_pad"),
+    ('law_pad = "zener"\nk_inf_pad = 1e9\ntau_pad = 1e-3', r"missing key\(s\) alpha_pad"),
+    ('law_pad = "zener"\nk_inf_pad = 1e8\ntau_pad = 1e-3\nalpha_pad = 0.5',
+     "law_pad.k_inf = 1e.08 N/m: must be >= the static stiffness"),
+    ('law_pad = "prony"\nk_branch_pad = [1e8]\ntau_branch_pad = [1e-3, 1e-2]',
+     "the same number in each column")])
+def test_track_files_refuse_bad_laws(extra, msg):
+    text = ('[cell]\nbay = 0.6\n[[attachment]]\nkind = "sleeper"\nx = 0\nk_pad = 3e8\n'
+            'eta_pad = 0.3\nm_sleeper = 131\nk_ballast = 4e7\neta_ballast = 0.6\n' + extra + '\n')
+    with pytest.raises(wr.WrValueError, match=msg):
+        wr.trackfile.parse_track(text)
+    with pytest.raises(wr.WrValueError, match="rail.tau: the rail's law is hysteretic"):
+        wr.trackfile.parse_track("[rail]\ntau = 1.0\n[cell]\nbay = 0.6\n")
