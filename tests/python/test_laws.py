@@ -160,3 +160,36 @@ def test_track_files_refuse_bad_laws(extra, msg):
         wr.trackfile.parse_track(text)
     with pytest.raises(wr.WrValueError, match="rail.tau: the rail's law is hysteretic"):
         wr.trackfile.parse_track("[rail]\ntau = 1.0\n[cell]\nbay = 0.6\n")
+
+
+def test_the_command_line_chooses_the_causal_twin(cli):
+    out = cli("receptance", "--pad", "soft", "--damping", "causal", "--x", "0", "--xi", "0",
+              "--fmin", "0", "--fmax", "0",
+              "--n", "1")
+    assert out.returncode == 0, out.stderr
+    re = float(out.stdout.splitlines()[1].split(",")[1])
+    assert re == pytest.approx(wr.Track.paper("soft", damping="causal").receptance(0, 0, 0.0).real,
+                               rel=1e-9)
+    assert cli("receptance", "--damping", "viscous").returncode != 0
+
+
+def test_law_parameters_have_sensitivity_names():
+    from wheelrail import params
+    t = wr.Track.paper("stiff", 0.544, True, damping="causal")
+    z = wr.Track(t.rail, t.bay, [t.attachments[0],
+                                 t.attachments[1].with_law("1", Law.zener(9e7, 1e-3, 0.4))])
+    names = params.names_of(z, wheel=False)
+    assert {"sleeper.k_branch_pad", "sleeper.tau_branch_ballast", "damper.tau1",
+            "damper.alpha1", "damper.k_branch2"} <= set(names)
+    p = params.parse("damper.tau1", z)
+    assert params.get(p, z) == 1e-3
+    z2, _ = params.apply(z, [(p, 2.0)])
+    assert z2.attachments[1].law("1").get("tau") == 2e-3
+    # a spring's stiffness scales its whole law: K(f) scales exactly
+    p = params.parse("sleeper.k_pad", t)
+    t2, _ = params.apply(t, [(p, 1.1)])
+    pad = lambda tr: tr.attachments[0].law("pad").stiffness(tr.attachments[0].get("k_pad"), F)
+    np.testing.assert_allclose(pad(t2), 1.1 * pad(t), rtol=1e-14)
+    assert params.get(params.parse("sleeper.k_branch_pad", t), t) > 0
+    for n in names:  # every name of the causal track can be perturbed
+        params.apply(z, [(params.parse(n, z), 1.01)])

@@ -4,7 +4,7 @@ import sys
 
 from .. import defaults
 from ..atomicfile import atomic_open, check_target
-from ..track import Track
+from ..track import DAMPINGS, Track
 
 STDOUT = "-"
 
@@ -15,13 +15,19 @@ def add_track_options(p):
     p.add_argument("--bay", type=float, default=defaults.TRACK["bay"],
                    help="sleeper bay, m (default %(default)s)")
     p.add_argument("--dampers", action="store_true", help="with rail dampers at mid-bay")
+    p.add_argument("--damping", choices=DAMPINGS, default="hysteretic",
+                   help="the paper's hysteretic law, or its causal constant-loss twin on every "
+                        "spring and the rail (with --track: the file's track made causal); "
+                        "default %(default)s")
     p.add_argument("--track", metavar="FILE.toml", help="track file (overrides --pad/--bay/--dampers)")
 
 
 def track_from_args(args):
+    damping = getattr(args, "damping", "hysteretic")
     if args.track:
-        return Track.from_toml(args.track)
-    return Track.paper(pad=args.pad, bay=args.bay, dampers=args.dampers)
+        track = Track.from_toml(args.track)
+        return track.causal_twin() if damping == "causal" else track
+    return Track.paper(pad=args.pad, bay=args.bay, dampers=args.dampers, damping=damping)
 
 
 def to_stdout(path):
