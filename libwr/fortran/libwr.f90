@@ -80,7 +80,7 @@ module libwr
     character(kind=c_char) :: message(WR_ERRMSG_SIZE)
   end type wr_error
 
-  ! a damping law (wr.h); a zeroed law (wr_law_hysteretic()) is hysteretic.
+  ! a damping law (wr.h); a zeroed law (wr_law_make_hysteretic()) is hysteretic.
   ! prony branch j: strength k_branch(j) N/m, relaxation time tau_branch(j) s
   type, bind(c) :: wr_law
     integer(c_int) :: type = 0
@@ -321,30 +321,30 @@ module libwr
       type(c_ptr) :: wr_law_column_unit
     end function wr_law_column_unit
 
-    function wr_law_hysteretic() bind(c, name="wr_law_hysteretic")
+    function wr_law_make_hysteretic() bind(c, name="wr_law_make_hysteretic")
       import :: wr_law
-      type(wr_law) :: wr_law_hysteretic
-    end function wr_law_hysteretic
+      type(wr_law) :: wr_law_make_hysteretic
+    end function wr_law_make_hysteretic
 
-    function wr_law_viscous(c) bind(c, name="wr_law_viscous")
+    function wr_law_make_viscous(c) bind(c, name="wr_law_make_viscous")
       import :: wr_law, c_double
       real(c_double), value :: c
-      type(wr_law) :: wr_law_viscous
-    end function wr_law_viscous
+      type(wr_law) :: wr_law_make_viscous
+    end function wr_law_make_viscous
 
-    function wr_law_zener(k_inf, tau, alpha) bind(c, name="wr_law_zener")
+    function wr_law_make_zener(k_inf, tau, alpha) bind(c, name="wr_law_make_zener")
       import :: wr_law, c_double
       real(c_double), value :: k_inf, tau, alpha
-      type(wr_law) :: wr_law_zener
-    end function wr_law_zener
+      type(wr_law) :: wr_law_make_zener
+    end function wr_law_make_zener
 
-    function wr_law_prony(law, n, k, tau) bind(c, name="wr_law_prony")
+    function wr_law_make_prony(law, n, k, tau) bind(c, name="wr_law_make_prony")
       import :: wr_law, c_int, c_double
       type(wr_law), intent(out) :: law
       integer(c_int), value :: n
       real(c_double), intent(in) :: k(*), tau(*)
-      integer(c_int) :: wr_law_prony
-    end function wr_law_prony
+      integer(c_int) :: wr_law_make_prony
+    end function wr_law_make_prony
 
     function wr_law_check(law, k, where, err) bind(c, name="wr_law_check")
       import :: wr_law, c_double, c_char, wr_error, c_int

@@ -44,6 +44,8 @@ program test_helpers
   type(wr_vehicle_config) :: vc
   type(wr_train_config) :: tcf
   type(c_ptr) :: set, tr, c1
+  type(wr_law) :: law
+  real(c_double) :: k0, ripple, kk(2)
 
   ! 1. a paper configuration: its C array seen from Fortran
   st = wr_track_config_paper(cfg, WR_PAD_STIFF, bay, 1_c_int)
@@ -160,6 +162,25 @@ program test_helpers
   n = wr_attachment_set(a, wr_cstring('m'), 1.0_c_double)
   call check(st == WR_OK .and. a%param(1) == 1e7_c_double .and. n == WR_EINVAL, &
              'wr_attachment_set: k of a spring; m refused', a%param(1), 1e7_c_double)
+
+  ! 7b. damping laws: a zener pad is passive and Hermitian, a bad one
+  ! refused; the constant-loss law holds eta = 0.3 within 2 % and its
+  ! static stiffness lies below k
+  a = wr_attachment_sleeper(0.0_c_double, 3e8_c_double, 0.3_c_double, 131.0_c_double, &
+                            4e7_c_double, 0.6_c_double)
+  a%law(1) = wr_law_make_zener(9e8_c_double, 1e-3_c_double, 0.4_c_double)
+  st = wr_attachment_stiffness(a, 2.0_c_double * PI * 300.0_c_double, kk)
+  n = wr_attachment_stiffness(a, -2.0_c_double * PI * 300.0_c_double, ks)
+  call check(st == WR_OK .and. n == WR_OK .and. kk(2) > 0 .and. ks(2) == -kk(2) .and. ks(1) == kk(1), &
+             'zener pad: Im K > 0 and K(-w) = conj K(w)', kk(2), -ks(2))
+  a%law(1)%param(1) = 1e8_c_double
+  st = wr_attachment_check(a, wr_cstring('a'), err)
+  call check(st == WR_EINVAL .and. index(wr_error_message(err), 'k_inf') > 0, &
+             'zener with k_inf < k refused, naming k_inf', real(st, c_double), real(WR_EINVAL, c_double))
+  st = wr_law_constant_loss(3e8_c_double, 0.3_c_double, 20.0_c_double, 5000.0_c_double, 0.0_c_double, &
+                            law, k0, ripple, err)
+  call check(st == WR_OK .and. law%type == WR_LAW_PRONY .and. ripple < 0.02_c_double .and. &
+             k0 < 3e8_c_double, 'constant-loss law: prony, ripple < 2 %, k0 < k', ripple, 0.02_c_double)
 
   ! 8. bloch_log: its exponentials are the Bloch eigenvalues (log/exp of a
   ! few ulps: 1e-12)

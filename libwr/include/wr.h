@@ -168,14 +168,14 @@ WR_API int wr_law_column_count(int type);
 WR_API const char *wr_law_column_name(int type, int j);
 WR_API const char *wr_law_column_unit(int type, int j);
 
-/** Constructors (plain values).  wr_law_prony copies n pairs (k[j], tau[j])
+/** Constructors (plain values).  wr_law_make_prony copies n pairs (k[j], tau[j])
  *  and returns WR_EINVAL (law untouched) for n outside 1 ..
  *  WR_LAW_MAX_BRANCHES or a NULL pointer; values are checked by
  *  wr_law_check. */
-WR_API wr_law wr_law_hysteretic(void);
-WR_API wr_law wr_law_viscous(double c);
-WR_API wr_law wr_law_zener(double k_inf, double tau, double alpha);
-WR_API int wr_law_prony(wr_law *law, int n, const double *k, const double *tau);
+WR_API wr_law wr_law_make_hysteretic(void);
+WR_API wr_law wr_law_make_viscous(double c);
+WR_API wr_law wr_law_make_zener(double k_inf, double tau, double alpha);
+WR_API int wr_law_make_prony(wr_law *law, int n, const double *k, const double *tau);
 
 /** Check a law for a spring of static stiffness k (which must be positive
  *  and finite): known type, parameters in range, passive.  `where` (may be

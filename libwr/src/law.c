@@ -190,24 +190,24 @@ const char *wr_law_column_unit(int type, int j)
     return column(type, j) ? column(type, j)->role->unit : NULL;
 }
 
-wr_law wr_law_hysteretic(void)
+wr_law wr_law_make_hysteretic(void)
 {
     wr_law law;
     memset(&law, 0, sizeof law);
     return law;
 }
 
-wr_law wr_law_viscous(double c)
+wr_law wr_law_make_viscous(double c)
 {
-    wr_law law = wr_law_hysteretic();
+    wr_law law = wr_law_make_hysteretic();
     law.type = WR_LAW_VISCOUS;
     law.param[0] = c;
     return law;
 }
 
-wr_law wr_law_zener(double k_inf, double tau, double alpha)
+wr_law wr_law_make_zener(double k_inf, double tau, double alpha)
 {
-    wr_law law = wr_law_hysteretic();
+    wr_law law = wr_law_make_hysteretic();
     law.type = WR_LAW_ZENER;
     law.param[0] = k_inf;
     law.param[1] = tau;
@@ -215,12 +215,12 @@ wr_law wr_law_zener(double k_inf, double tau, double alpha)
     return law;
 }
 
-int wr_law_prony(wr_law *law, int n, const double *k, const double *tau)
+int wr_law_make_prony(wr_law *law, int n, const double *k, const double *tau)
 {
     int j;
     if (!law || !k || !tau || n < 1 || n > WR_LAW_MAX_BRANCHES)
         return WR_EINVAL;
-    *law = wr_law_hysteretic();
+    *law = wr_law_make_hysteretic();
     law->type = WR_LAW_PRONY;
     law->n_branches = n;
     for (j = 0; j < n; j++) {

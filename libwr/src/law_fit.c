@@ -191,7 +191,7 @@ int wr_law_constant_loss(double k, double eta, double f_lo, double f_hi, double 
     scale = k / creal(relative_K(x, tau, n, 2 * WR_PI * f_ref));
     for (j = 0; j < n; j++)
         x[j] *= scale;
-    if ((st = wr_law_prony(law, n, x, tau)))
+    if ((st = wr_law_make_prony(law, n, x, tau)))
         return wr__err(err, st, "internal: %d branches", n);
     *k0 = scale;
     return WR_OK;

@@ -897,7 +897,7 @@ static int law_columns(parser *p, const law_src *src, int t, wr_law *law)
 static int read_law(parser *p, const law_src *src, int t, wr_law *law)
 {
     int i, st;
-    *law = wr_law_hysteretic();
+    *law = wr_law_make_hysteretic();
     law->type = t;
     for (i = 0; i < wr_law_param_count(t); i++)
         if ((st = law_number(p, src, wr_law_param_name(t, i), t, &law->param[i])))

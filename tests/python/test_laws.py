@@ -193,3 +193,32 @@ def test_law_parameters_have_sensitivity_names():
     assert params.get(params.parse("sleeper.k_branch_pad", t), t) > 0
     for n in names:  # every name of the causal track can be perturbed
         params.apply(z, [(params.parse(n, z), 1.01)])
+
+
+def test_calibration_recovers_the_parameters_of_causal_laws():
+    # a causal twin with a zener pad: fit the pad's stiffness, its
+    # relaxation time and the ballast's stiffness from noisy receptance data
+    base = wr.Track.paper("stiff", 0.544, damping="causal")
+    sl = base.attachments[0].with_law("pad", Law.zener(6e8, 2e-4, 0.5), k_pad=2e8)
+    true = wr.Track(base.rail, base.bay, [sl])
+    f = np.geomspace(30.0, 2000.0, 120)
+    rng = np.random.default_rng(3)
+    g = true.receptance(0.272, 0.272, f) * np.exp(0.02 * (rng.standard_normal(f.size)
+                                                         + 1j * rng.standard_normal(f.size)))
+    from wheelrail import params as P
+    names = ["sleeper.k_pad", "sleeper.tau_pad", "sleeper.k_ballast"]
+    start = P.apply(true, [(P.parse(n, true), s) for n, s in zip(names, (1.3, 0.7, 0.8))])[0]
+    fit = wr.fit_track(start, wr.ReceptanceData(f, g, x=0.272), names)
+    want = np.array([2e8, 2e-4, true.attachments[0].get("k_ballast")])
+    assert fit.success and np.all(np.abs((fit.values - want) / fit.sigma) < 3.0)
+
+
+def test_the_finite_track_agrees_with_the_periodic_solver_under_every_law():
+    base = wr.Track.paper("stiff", 0.544, True, damping="causal")
+    d = base.attachments[1].with_law("1", Law.zener(9e7, 1e-3, 0.4)).with_law("2", Law.viscous(300.0))
+    t = wr.Track(base.rail, base.bay, [base.attachments[0], d])
+    fin = t.finite(8)
+    x = np.linspace(0, 8 * 0.544, 9)[:, None]
+    f = np.geomspace(20, 5000, 12)
+    g, gp = fin.receptance(x, 4 * 0.544, f), t.receptance(x, 4 * 0.544, f)
+    assert np.max(np.abs(g - gp) / np.abs(gp)) < 1e-9

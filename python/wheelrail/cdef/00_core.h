@@ -49,10 +49,10 @@ const char *wr_law_param_unit(int type, int i);
 int wr_law_column_count(int type);
 const char *wr_law_column_name(int type, int j);
 const char *wr_law_column_unit(int type, int j);
-wr_law wr_law_hysteretic(void);
-wr_law wr_law_viscous(double c);
-wr_law wr_law_zener(double k_inf, double tau, double alpha);
-int wr_law_prony(wr_law *law, int n, const double *k, const double *tau);
+wr_law wr_law_make_hysteretic(void);
+wr_law wr_law_make_viscous(double c);
+wr_law wr_law_make_zener(double k_inf, double tau, double alpha);
+int wr_law_make_prony(wr_law *law, int n, const double *k, const double *tau);
 int wr_law_check(const wr_law *law, double k, const char *where, wr_error *err);
 int wr_law_stiffness(const wr_law *law, double k, double eta, double omega, double out[2]);
 int wr_law_constant_loss(double k, double eta, double f_lo, double f_hi, double f_ref,
