@@ -8,9 +8,11 @@
  *   - Harmonic time dependence exp(+i omega t).
  *   - Receptance G = w / F with w and F in the same direction (m/N): the
  *     static point receptance is real and positive.
- *   - Hysteretic damping: every elastic element with loss factor eta uses
- *     k (1 + i eta sgn(omega)), so G(-omega) = conj(G(omega)); at omega = 0
- *     exactly, sgn(0) = 0 and the stiffnesses are real (true static case).
+ *   - Hysteretic damping (the default law): every elastic element with loss
+ *     factor eta uses k (1 + i eta sgn(omega)), so G(-omega) =
+ *     conj(G(omega)); at omega = 0 exactly, sgn(0) = 0 and the stiffnesses
+ *     are real (true static case).  Each spring and the rail may take a
+ *     causal law instead (wr_law: viscous, prony, zener), Hermitian too.
  *   - Complex arrays are interleaved doubles (re, im), the layout of
  *     fftw_complex, C99 double complex and numpy complex128.
  *
@@ -434,8 +436,10 @@ WR_API int wr_track_config_check(const wr_track_config *cfg, wr_error *err);
  *  with eta = 0 and table kinds are left as they are.  The causal twin of
  *  one of the publication's tracks is wr_track_config_paper followed by
  *  this call with WR_CAUSAL_F_LO, WR_CAUSAL_F_HI, 0.
- *  @return WR_OK or WR_EINVAL (cfg unchanged, message naming the argument
- *  or the spring). */
+ *  On success cfg owns its attachments (release it with
+ *  wr_track_config_free), whoever owned them before.
+ *  @return WR_OK, WR_EINVAL (cfg unchanged, message naming the argument or
+ *  the spring) or WR_ENOMEM. */
 WR_API int wr_track_config_make_causal(wr_track_config *cfg, double f_lo, double f_hi,
                                        double f_ref, wr_error *err);
 

@@ -31,6 +31,23 @@
  *     k_real = [3e8, 3.1e8, 3.5e8]   # N/m
  *     k_imag = [0, 3e7, 4e7]  # N/m
  *
+ *   Damping laws (wr.h, wr_law).  Spring s of a kind (suffix
+ *   wr_attachment_spring_name: "_pad", "_ballast", "1", "2", "") takes the
+ *   optional key law<suffix> = "<law name>" (absent: hysteretic) and then
+ *   every parameter of that law as <param><suffix> and every branch column
+ *   as an array <column><suffix>, e.g.
+ *
+ *     law_pad = "zener"
+ *     k_inf_pad = 9e8         # N/m
+ *     tau_pad = 1e-3          # s
+ *     alpha_pad = 0.4
+ *     law_ballast = "prony"
+ *     k_branch_ballast = [1e7, 2e7]     # N/m
+ *     tau_branch_ballast = [1e-3, 1e-2] # s
+ *
+ *   [rail] takes the same keys without a suffix (law = "prony", k_branch in
+ *   Pa, tau_branch).  Keys of another law than the one named are unknown.
+ *
  * Unknown keys, missing keys, keys given twice, wrong types (a string or a
  * boolean where a number belongs, an array for a scalar parameter, a kind
  * that is not in the table), columns of different lengths and non-finite

@@ -167,19 +167,26 @@ static int is_column(const char *key, size_t len)
     return 0;
 }
 
-/* "spring, oscillator, ..." into buf. */
-static const char *kind_list(char *buf, size_t size)
+/* The names 0 .. count - 1 of a table, each in quote marks `q` and
+ * separated by commas ("spring, oscillator, ..."), into buf. */
+static const char *name_list(char *buf, size_t size, int count, const char *(*name)(int),
+                             const char *q)
 {
     size_t used = 0;
     int k;
     buf[0] = '\0';
-    for (k = 0; k < wr_attachment_kind_count(); k++) {
-        int w = snprintf(buf + used, size - used, "%s%s", k ? ", " : "", wr_attachment_kind_name(k));
+    for (k = 0; k < count; k++) {
+        int w = snprintf(buf + used, size - used, "%s%s%s%s", k ? ", " : "", q, name(k), q);
         if (w < 0 || (size_t)w >= size - used)
             break;
         used += (size_t)w;
     }
     return buf;
+}
+
+static const char *kind_list(char *buf, size_t size)
+{
+    return name_list(buf, size, wr_attachment_kind_count(), wr_attachment_kind_name, "");
 }
 
 /* The byte at i + k, or -1 past the end. */
@@ -810,18 +817,9 @@ static const value *law_value(parser *p, const law_src *src, const char *name, c
     return &p->att_arr[k];
 }
 
-/* "hysteretic, viscous, ..." into buf. */
 static const char *law_list(char *buf, size_t size)
 {
-    size_t used = 0;
-    int t;
-    buf[0] = '\0';
-    for (t = 0; t < wr_law_count(); t++) {
-        int w = snprintf(buf + used, size - used, "%s\"%s\"", t ? ", " : "", wr_law_name(t));
-        if (w > 0 && (size_t)w < size - used)
-            used += (size_t)w;
-    }
-    return buf;
+    return name_list(buf, size, wr_law_count(), wr_law_name, "\"");
 }
 
 /* The law type named by the source's law key (hysteretic when absent). */

@@ -30,25 +30,30 @@ def _text(ptr) -> str:
     return ffi.string(ptr).decode()
 
 
-def _law_table():
+def read_table(prefix):
+    """A C table of kinds with named, unit-carrying parameters and columns
+    (lib.<prefix>_count, _name, _param_count, _param_name, _param_unit,
+    _column_count, _column_name, _column_unit): (names -> index,
+    parameters, units, columns) per kind name.  Reads the attachment kinds
+    (prefix "wr_attachment", with "kind_" before count and name) and the
+    damping laws ("wr_law")."""
+    f = lambda what: getattr(lib, f"{prefix}_{what}")
+    kind = "kind_" if prefix == "wr_attachment" else ""
     names, params, units, columns = {}, {}, {}, {}
-    for t in range(lib.wr_law_count()):
-        name = _text(lib.wr_law_name(t))
+    for t in range(f(kind + "count")()):
+        name = _text(f(kind + "name")(t))
         names[name] = t
-        params[name] = tuple(_text(lib.wr_law_param_name(t, i))
-                             for i in range(lib.wr_law_param_count(t)))
-        columns[name] = tuple(_text(lib.wr_law_column_name(t, j))
-                              for j in range(lib.wr_law_column_count(t)))
-        units[name] = {**{n: _text(lib.wr_law_param_unit(t, i)) for i, n in enumerate(params[name])},
-                       **{n: _text(lib.wr_law_column_unit(t, j))
-                          for j, n in enumerate(columns[name])}}
+        params[name] = tuple(_text(f("param_name")(t, i)) for i in range(f("param_count")(t)))
+        columns[name] = tuple(_text(f("column_name")(t, j)) for j in range(f("column_count")(t)))
+        units[name] = {**{n: _text(f("param_unit")(t, i)) for i, n in enumerate(params[name])},
+                       **{n: _text(f("column_unit")(t, j)) for j, n in enumerate(columns[name])}}
     return names, params, units, columns
 
 
 # LAWS: name -> C type; LAW_PARAMS: name -> scalar parameter names (C order);
 # LAW_COLUMNS: name -> branch columns (prony: k_branch, tau_branch);
 # LAW_UNITS: name -> {parameter or column: unit}.
-LAWS, LAW_PARAMS, LAW_UNITS, LAW_COLUMNS = _law_table()
+LAWS, LAW_PARAMS, LAW_UNITS, LAW_COLUMNS = read_table("wr_law")
 LAW_NAMES = {v: k for k, v in LAWS.items()}
 
 

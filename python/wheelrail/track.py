@@ -8,7 +8,7 @@ import numpy as np
 
 from . import defaults, errors
 from .checks import invalid as _invalid
-from .laws import CAUSAL_BAND, Law, law_from_c
+from .laws import CAUSAL_BAND, Law, law_from_c, read_table
 from ._native import (ffi, lib, as_double_array, check, check_error, dptr, dptr_out, new_error,
                       receptance_pairs)
 
@@ -57,33 +57,16 @@ def _text(ptr) -> str:
     return ffi.string(ptr).decode()
 
 
-def _kind_table():
-    """The C attachment table (libwr/src/attachment.c), read once: kinds,
-    their parameters with units, their table columns, their springs."""
-    kinds, fields, units, columns = {}, {}, {}, {}
-    for k in range(lib.wr_attachment_kind_count()):
-        name = _text(lib.wr_attachment_kind_name(k))
-        kinds[name] = k
-        KIND_SPRINGS[name] = tuple(_text(lib.wr_attachment_spring_name(k, s))
-                                   for s in range(lib.wr_attachment_spring_count(k)))
-        fields[name] = tuple(_text(lib.wr_attachment_param_name(k, i))
-                             for i in range(lib.wr_attachment_param_count(k)))
-        columns[name] = tuple(_text(lib.wr_attachment_column_name(k, j))
-                              for j in range(lib.wr_attachment_column_count(k)))
-        units[name] = {**{n: _text(lib.wr_attachment_param_unit(k, i))
-                          for i, n in enumerate(fields[name])},
-                       **{n: _text(lib.wr_attachment_column_unit(k, j))
-                          for j, n in enumerate(columns[name])}}
-    return kinds, fields, units, columns
-
-
-# KIND_SPRINGS: name -> the C names of its springs ("_pad", "1", "": the
-# suffix of the spring's keys; Python names drop the leading "_").
-KIND_SPRINGS = {}
-# KINDS: name -> C kind; KIND_FIELDS: name -> scalar parameter names (C
-# order); KIND_UNITS: name -> {parameter or column: unit}; KIND_COLUMNS:
-# name -> table columns (empty for kinds without a table).
-KINDS, KIND_FIELDS, KIND_UNITS, KIND_COLUMNS = _kind_table()
+# The C attachment table (libwr/src/attachment.c), read once.  KINDS: name
+# -> C kind; KIND_FIELDS: name -> scalar parameter names (C order);
+# KIND_UNITS: name -> {parameter or column: unit}; KIND_COLUMNS: name ->
+# table columns (empty for kinds without a table); KIND_SPRINGS: name ->
+# the C names of its springs ("_pad", "1", "": the suffix of the spring's
+# keys; Python names, spring_names, drop the leading "_").
+KINDS, KIND_FIELDS, KIND_UNITS, KIND_COLUMNS = read_table("wr_attachment")
+KIND_SPRINGS = {name: tuple(_text(lib.wr_attachment_spring_name(k, s))
+                            for s in range(lib.wr_attachment_spring_count(k)))
+                for name, k in KINDS.items()}
 KIND_NAMES = {v: k for k, v in KINDS.items()}
 
 

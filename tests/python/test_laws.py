@@ -206,10 +206,11 @@ def test_calibration_recovers_the_parameters_of_causal_laws():
     g = true.receptance(0.272, 0.272, f) * np.exp(0.02 * (rng.standard_normal(f.size)
                                                          + 1j * rng.standard_normal(f.size)))
     from wheelrail import params as P
-    names = ["sleeper.k_pad", "sleeper.tau_pad", "sleeper.k_ballast"]
-    start = P.apply(true, [(P.parse(n, true), s) for n, s in zip(names, (1.3, 0.7, 0.8))])[0]
+    # (k_pad scales the whole pad law; tau_pad with it is nearly degenerate)
+    names = ["sleeper.k_pad", "sleeper.alpha_pad", "sleeper.k_ballast"]
+    start = P.apply(true, [(P.parse(n, true), s) for n, s in zip(names, (1.3, 0.9, 0.8))])[0]
     fit = wr.fit_track(start, wr.ReceptanceData(f, g, x=0.272), names)
-    want = np.array([2e8, 2e-4, true.attachments[0].get("k_ballast")])
+    want = np.array([2e8, 0.5, true.attachments[0].get("k_ballast")])
     assert fit.success and np.all(np.abs((fit.values - want) / fit.sigma) < 3.0)
 
 
