@@ -10,6 +10,7 @@ SI units throughout, downward-positive displacements and forces, exp(+i w t).
 from ._native import version
 from .errors import (WrError, WrIOError, WrMemoryError, WrRuntimeError, WrSingularError,
                      WrValueError)
+from .laws import Law
 from .track import Attachment, Rail, Track, free_receptance
 from .green import Green, Kernel, green_time
 from .contact import Result, Wheel, damper_attenuation, kernel, kernel_from_table
@@ -39,7 +40,7 @@ from .calibrate import (DecayRateData, FeatureData, FitResult, FitWarning, Ident
 __version__ = version()
 
 __all__ = [
-    "Attachment", "Rail", "Track", "free_receptance", "version", "__version__",
+    "Attachment", "Law", "Rail", "Track", "free_receptance", "version", "__version__",
     "Green", "Kernel", "green_time", "kernel",
     "Result", "Wheel", "damper_attenuation", "kernel_from_table", "simulate",
     "Roughness", "spectra", "impactref",

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import wheelrail as wr
-from wheelrail.laws import Law
+from wheelrail import Law
 
 F = np.geomspace(1.0, 5000.0, 50)
 
