@@ -68,3 +68,9 @@ def test_c_example_builds_with_pkg_config_against_the_installed_library(root, tm
                        env=dict(os.environ, LD_LIBRARY_PATH=str(stage / "usr" / "lib")))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "0 failed" in r.stdout and "FAIL" not in r.stdout
+
+
+def test_causal_twin_example_runs_and_checks_itself(root):
+    r = _run_example(root, "causal_twin.py", "--quick")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "check: causal twin within its bounds: True" in r.stdout
