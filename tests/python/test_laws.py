@@ -223,3 +223,16 @@ def test_the_finite_track_agrees_with_the_periodic_solver_under_every_law():
     f = np.geomspace(20, 5000, 12)
     g, gp = fin.receptance(x, 4 * 0.544, f), t.receptance(x, 4 * 0.544, f)
     assert np.max(np.abs(g - gp) / np.abs(gp)) < 1e-9
+
+
+def test_the_rail_takes_prony_and_zener_laws_but_not_a_viscous_one():
+    base = wr.Track.paper("stiff", 0.544)
+    z = wr.Rail(law=Law.zener(2.2e11, 1e-5, 0.3))
+    t = wr.Track(z, base.bay, base.attachments)
+    # G follows E: the rail's loss at 1 kHz is the zener law's
+    assert np.isfinite(t.receptance(0.1, 0.2, 1000.0))
+    assert t.critical_speed() > 0
+    with pytest.raises(wr.WrValueError, match=r"rail.law.type = 1 \(viscous\)"):
+        wr.Track(wr.Rail(law=Law.viscous(1.0)), base.bay, base.attachments)
+    with pytest.raises(wr.WrValueError, match=r"rail.law.k_inf = 1e\+11 N/m: must be >="):
+        wr.Track(wr.Rail(law=Law.zener(1e11, 1e-5, 0.3)), base.bay, base.attachments)
