@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 import warnings
 
 import numpy as np
@@ -50,6 +51,18 @@ IDENTIFIABLE = 1e-6
 CORRELATED = 0.95
 #: default bounds: the start value divided and multiplied by this
 DEFAULT_RANGE = 10.0
+#: default limit of the estimated duration of a fit, s
+TIME_LIMIT = 300.0
+#: iterations of a typical fit, for the estimate of its duration (four
+#: paper-track parameters from a start within a factor 2: 16 iterations,
+#: 37 s for 3000 frequencies at 0.14 s per evaluation, estimate 25 s)
+TYPICAL_ITERATIONS = 20
+
+
+def estimated_seconds(seconds_per_evaluation: float, n_params: int) -> float:
+    """Estimated duration of a fit: each iteration evaluates the model once
+    and twice per parameter for the 3-point Jacobian."""
+    return seconds_per_evaluation * (2 * n_params + 1) * TYPICAL_ITERATIONS
 
 
 class FitWarning(UserWarning):
@@ -180,7 +193,8 @@ def _identifiability(ps, jac):
 
 
 def fit_track(track, data, params, bounds=None, *, max_evaluations: int = 200,
-              tolerance: float = 1e-8, warn: bool = True) -> FitResult:
+              tolerance: float = 1e-8, warn: bool = True,
+              time_limit: float | None = TIME_LIMIT) -> FitResult:
     """Least-squares fit of ``params`` of ``track`` to ``data`` (see the
     module doc).
 
@@ -194,6 +208,9 @@ def fit_track(track, data, params, bounds=None, *, max_evaluations: int = 200,
              rate or feature search of all data)
     tolerance        ftol = xtol = gtol of least_squares
     warn     issue the identifiability messages as IdentifiabilityWarning
+    time_limit  s: the fit is refused (WrValueError with the estimate) when
+             its estimated duration exceeds this (see estimated_seconds);
+             None for no limit
     """
     try:
         from scipy.optimize import least_squares
@@ -222,6 +239,17 @@ def fit_track(track, data, params, bounds=None, *, max_evaluations: int = 200,
     def residuals(theta):
         t = model(theta)
         return np.concatenate([d.residuals(t) for d in items])
+
+    if time_limit is not None:
+        time_limit = checks.number(time_limit, "time_limit", positive=True, unit="s")
+        t0 = time.perf_counter()
+        residuals(np.zeros(len(ps)))
+        estimate = estimated_seconds(time.perf_counter() - t0, len(ps))
+        if estimate > time_limit:
+            raise invalid(f"data: {m} residuals for {len(ps)} parameter(s): one evaluation of the "
+                          f"model took {time.perf_counter() - t0:.3g} s, so the fit would take "
+                          f"about {estimate:.0f} s, above time_limit = {time_limit:g} s; thin the "
+                          "data (fewer frequencies), fit fewer parameters or raise time_limit")
 
     res = least_squares(residuals, np.zeros(len(ps)), bounds=(lo, hi), method="trf",
                         jac="3-point", x_scale=1.0, ftol=tolerance, xtol=tolerance,

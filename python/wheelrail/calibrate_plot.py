@@ -24,6 +24,14 @@ def _panels(fit):
 
 
 def fit_report(fit, path, title=None):
+    """Write the fit report (PNG) to `path` atomically."""
+    png = fit_report_png(fit, title)
+    with atomic_open(path, "wb") as f:
+        f.write(png)
+
+
+def fit_report_png(fit, title=None) -> bytes:
+    """The fit report as the bytes of a PNG image."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -83,5 +91,4 @@ def fit_report(fit, path, title=None):
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100)
     plt.close(fig)
-    with atomic_open(path, "wb") as f:
-        f.write(buf.getvalue())
+    return buf.getvalue()

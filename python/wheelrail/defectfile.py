@@ -30,7 +30,7 @@ from __future__ import annotations
 import os
 import tomllib
 
-from . import checks, defects, errors
+from . import checks, defects, errors, inputfile
 from ._native import lib
 
 __all__ = ["SOURCE_TYPES", "load_defects", "parse_defects"]
@@ -112,9 +112,5 @@ def parse_defects(text: str, where: str = "<defects>", base: str = "."):
 
 def load_defects(path):
     """parse_defects of a file (relative CSV paths from its folder)."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
-    except OSError as exc:
-        raise errors.WrIOError(f"defect file {path}: {exc.strerror or exc}", lib.WR_EIO) from None
+    text = inputfile.read_text(path, "defect file", inputfile.CONFIG_MAX)
     return parse_defects(text, str(path), os.path.dirname(os.path.abspath(path)))

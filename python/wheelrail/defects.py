@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from . import checks, errors
+from . import checks, errors, inputfile
 from ._native import as_double_array, check_error, dptr, dptr_out, ffi, lib, new_error
 from .memory import require
 
@@ -379,12 +379,7 @@ class MeasuredProfile(_Native):
         position not above the previous one) raises WrValueError naming the
         file and its line number; an empty file too."""
         checks.choice(unit, "measured: unit", tuple(UNITS))
-        try:
-            with open(path, encoding="utf-8") as fh:
-                lines = fh.read().splitlines()
-        except OSError as exc:
-            raise errors.WrIOError(f"measured profile {path}: {exc.strerror or exc}",
-                                   lib.WR_EIO) from None
+        lines = inputfile.read_text(path, "measured profile", inputfile.DATA_MAX).splitlines()
         xs, zs, rows = [], [], []
         for no, line in enumerate(lines, 1):
             text = line.strip()

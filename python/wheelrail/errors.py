@@ -31,3 +31,13 @@ class WrRuntimeError(WrError, RuntimeError):
 
 class WrIOError(WrError, OSError):
     """A file could not be read or written (WR_EIO)."""
+
+
+class WrWarning(UserWarning):
+    """Base class of the warnings of wheelrail: a result to be used with care."""
+
+
+class ShortMemoryWarning(WrWarning):
+    """A kernel's memory is too short: its static sum (the moving static
+    deflection per newton) falls well short of the static receptance G(0),
+    so the rail forgets loads it still carries and the run is wrong."""

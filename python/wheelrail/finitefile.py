@@ -324,4 +324,4 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
 
 def load_layout(path, track: Track | None = None) -> FiniteTrack:
     """Read a layout file (see the module docstring)."""
-    return parse_layout(read_bytes(path), str(path), track=track)
+    return parse_layout(read_bytes(path, "layout file"), str(path), track=track)

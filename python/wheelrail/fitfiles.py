@@ -11,10 +11,12 @@ text where a number belongs (the message names the file, line and column).
 from __future__ import annotations
 
 import csv
+import io
 import math
 
 import numpy as np
 
+from . import inputfile
 from .checks import invalid
 from .fitdata import DecayRateData, ReceptanceData
 
@@ -24,11 +26,9 @@ __all__ = ["read_receptance_csv", "read_decay_rate_csv"]
 def _read(path, required_sets, optional=("weight",)):
     """(columns dict name -> array) of a CSV whose header is one of
     required_sets (plus optional columns)."""
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
-    except UnicodeDecodeError:
-        raise invalid(f"{path}: not a UTF-8 text file") from None
+    text = inputfile.read_text(path, "measured data", inputfile.DATA_MAX)
+    rows = [r for r in csv.reader(io.StringIO(text, newline=""))
+            if r and any(c.strip() for c in r)]
     if not rows:
         raise invalid(f"{path}: empty file (expected a header line)")
     header = [c.strip() for c in rows[0]]

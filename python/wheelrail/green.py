@@ -3,16 +3,46 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 
 import numpy as np
 
-from . import checks, defaults
+from . import checks, defaults, errors
 from ._native import (NativeObject, as_double_array, check_error, dptr, dptr_out, errmsg_of,
                       ffi, lib, new_error)
 from .memory import require
 from .track import Track
 
 TWO_PI = 2.0 * math.pi
+
+#: least share of the static receptance G(0) that a kernel's static sum
+#: must reach at every phase.  A converged memory gives 1.0 to 1.2 (above
+#: 1 where the moving load amplifies); at 60 m/s on the paper track a
+#: memory of 1 ms gives 0.35 (contact force RMS 24 kN instead of 11 kN)
+#: and 0.1 ms 0.04 (98 kN); 10 ms gives 1.0.
+SHORT_MEMORY_SHARE = 0.8
+
+
+def check_memory(track, static_sum, phases, memory, speed, stacklevel=3):
+    """Warn (errors.ShortMemoryWarning, with the numbers) when the static
+    sum of a kernel table is below SHORT_MEMORY_SHARE of the track's static
+    receptance G(0) at some phase: the memory is too short."""
+    if track is None or not np.isfinite(memory):
+        return
+    try:
+        g0 = np.array([track.receptance(x, x, [0.0])[0].real for x in phases])
+    except errors.WrError:  # no static receptance (e.g. a free rail): nothing to compare
+        return
+    if not (np.isfinite(g0).all() and (g0 > 0).all()):
+        return
+    share = np.asarray(static_sum) / g0
+    i = int(np.argmin(share))
+    if share[i] < SHORT_MEMORY_SHARE:
+        warnings.warn(errors.ShortMemoryWarning(
+            f"memory = {memory:g} s at speed = {speed:g} m/s is too short: the kernel's static "
+            f"sum is {share[i]:.3g} of the static receptance G(0) = {g0[i]:.4g} m/N (phase "
+            f"x = {phases[i]:.4g} m; a converged memory gives about 1); the run would be "
+            "wrong. Use the default memory or memory='auto'"), stacklevel=stacklevel)
 
 
 def _grid(cfg, period, f_max):
@@ -138,6 +168,7 @@ class Kernel(NativeObject):
         self.speed = cfg.speed
         self.period, self.f_max, self.memory = used.grid.period, used.grid.f_max, used.memory
         self.phase_spacing = used.phase_spacing
+        check_memory(track, self.static_sum, self.phases, self.memory, self.speed)
 
     def _adopt(self, h, track):
         """Own the C kernel h; copy its table, dt, step and phases."""

@@ -32,13 +32,13 @@ naming the key and its line.
 import dataclasses
 import tomllib
 
-from . import errors
+from . import errors, inputfile
 from ._native import error_message, ffi, lib, new_error
 from .track import KIND_COLUMNS, KIND_FIELDS, KIND_UNITS, Rail, Track, track_from_config
 
 # Longest file read, as the C reader (wr_track_config_load): a track or
 # layout file is a few kB; this stops /dev/zero or a wrong path early.
-FILE_MAX = 16 << 20
+FILE_MAX = inputfile.CONFIG_MAX
 
 
 def show(text) -> str:
@@ -54,19 +54,12 @@ def show(text) -> str:
                           else f"\\U{ord(c):08x}") for c in text) + '"'
 
 
-def read_bytes(path) -> bytes:
+def read_bytes(path, what="track file") -> bytes:
     """The bytes of a track or layout file, at most FILE_MAX (as
-    wr_track_config_load); an unreadable file is a WrIOError naming the
-    path.  Read once, so that the text parsed is the text of the file."""
-    try:
-        with open(path, "rb") as f:
-            raw = f.read(FILE_MAX + 1)
-    except OSError as e:
-        raise errors.WrIOError(f"{path}: {e.strerror or e}", lib.WR_EIO) from None
-    if len(raw) > FILE_MAX:
-        raise errors.WrValueError(f"{path}: larger than {FILE_MAX} bytes: not a track file",
-                                  lib.WR_EINVAL)
-    return raw
+    wr_track_config_load); an unreadable file, or one that is no regular
+    file, is a WrIOError naming the path (wheelrail.inputfile).  Read
+    once, so that the text parsed is the text of the file."""
+    return inputfile.read_bytes(path, what, FILE_MAX)
 
 
 def parse_track(text, where: str = "<track>") -> Track:

@@ -33,6 +33,7 @@ from ._native import (NativeObject, as_double_array, check_error, dptr, dptr_out
 from .contact import (DEFAULT_STEP, RUN_BYTES_PER_STEP, STARTS, Result, Wheel, _divisor_step,
                       check_run_arguments, dt_limit)
 from .defects import MeasuredProfile, WheelFlat
+from .green import check_memory
 from .memory import require
 from .track import Track
 from .vehicle import Vehicle
@@ -86,6 +87,9 @@ class KernelSet(NativeObject):
         self._adopt(h, track)
         self.speed, self.memory, self.tolerance = cfg.speed, cfg.memory, scfg.tolerance
         self.causal = bool(scfg.causal)
+        _, own = self.table(0, 0)  # a wheel's own table: the single-wheel kernel's
+        check_memory(track, own.sum(axis=1), np.arange(self.phases) * self.step, self.memory,
+                     self.speed)
 
     def _adopt(self, h, track):
         self._own(h, lib.wr_kernel_set_destroy, "KernelSet", exclusive=False)

@@ -194,7 +194,7 @@ def _matrix_type(r, key, value, ndim):
 
 def load_vehicle(path) -> Vehicle:
     """Read a vehicle file (see parse_vehicle); messages start with the path."""
-    return parse_vehicle(read_bytes(path), str(path))
+    return parse_vehicle(read_bytes(path, "vehicle file"), str(path))
 
 
 def _row(values):

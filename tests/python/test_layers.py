@@ -16,7 +16,7 @@ PKG = os.path.dirname(wheelrail.__file__)
 # Every module of the package, by layer (lowest first).  A new module must
 # be placed here, which is where its layer is decided.
 LAYERS = [
-    ("binding", ["_wr", "errors", "memory", "_native", "checks", "atomicfile", "defaults"]),
+    ("binding", ["_wr", "errors", "memory", "_native", "checks", "atomicfile", "inputfile", "defaults"]),
     ("model", ["track", "params", "vehicle"]),
     ("solvers", ["spectra", "roughness", "defects", "green", "impacts", "contact", "finite", "decay",
                  "critical", "features", "quantities", "impactref", "multiwheel_linear", "train"]),

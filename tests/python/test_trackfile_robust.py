@@ -78,9 +78,10 @@ def test_huge_integers_name_the_key(tmp_path, text, key):
 
 def test_reads_are_capped_like_the_c_reader(tmp_path):
     t0 = time.monotonic()
-    with pytest.raises(wr.WrError, match="larger than 16777216 bytes"):
+    # a device is refused before any read (wheelrail.inputfile), not read to the cap
+    with pytest.raises(wr.WrIOError, match="/dev/zero: is a character device"):
         load_track("/dev/zero")
-    with pytest.raises(wr.WrError, match="larger than 16777216 bytes"):
+    with pytest.raises(wr.WrIOError, match="/dev/zero: is a character device"):
         load_layout("/dev/zero")
     assert time.monotonic() - t0 < 30
     big = tmp_path / "big.toml"

@@ -11,10 +11,11 @@ import importlib
 import os
 import pkgutil
 import sys
+import warnings
 
 from .. import memory
 from ..errors import WrError
-from .common import check_output
+from .common import check_output, printable
 
 
 class UsageError(Exception):
@@ -60,19 +61,30 @@ def build_parser():
     return parser
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """A warning as one escaped line, without the source line of the library."""
+    print(f"wheelrail: warning: {printable(message)}", file=file or sys.stderr)
+
+
 def main(argv=None):
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_warning
+        return _main(argv)
+
+
+def _main(argv):
     try:
         args = build_parser().parse_args(argv)
         check_output(args)
         return args.func(args) or 0
     except UsageError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {printable(e)}", file=sys.stderr)
         return 2
     except (WrError, ValueError, OSError) as e:
-        print(f"wheelrail: error: {e}", file=sys.stderr)
+        print(f"wheelrail: error: {printable(e)}", file=sys.stderr)
         return 2
     except (MemoryError, OverflowError) as e:  # e.g. numpy refusing --n 1e14 samples
-        print(f"wheelrail: error: {type(e).__name__}: {e}", file=sys.stderr)
+        print(f"wheelrail: error: {type(e).__name__}: {printable(e)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("wheelrail: interrupted", file=sys.stderr)

@@ -6,10 +6,11 @@ import os
 import sys
 import warnings
 
-from ..atomicfile import check_target, write_text
-from ..calibrate import FitWarning, fit_track
+from ..atomicfile import atomic_files, check_target
+from ..calibrate import TIME_LIMIT, FitWarning, fit_track
 from ..fitfiles import read_decay_rate_csv, read_receptance_csv
 from ..track import Track
+from .common import printable
 
 
 def register(sub):
@@ -28,6 +29,8 @@ def register(sub):
                    help="bounds of a parameter, SI (repeatable; default start/10 .. start*10)")
     p.add_argument("--report", default=None, metavar="FILE.png",
                    help="fit report (default: beside -o with .png)")
+    p.add_argument("--time-limit", type=float, default=TIME_LIMIT, metavar="SECONDS",
+                   help="refuse a fit estimated to take longer (default %(default)g s)")
     p.add_argument("-o", "--output", required=True, metavar="FITTED.toml",
                    help="fitted track file")
     p.set_defaults(func=run)
@@ -62,15 +65,18 @@ def run(args):
         data.append(read_decay_rate_csv(args.decay_rate))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)  # printed below, one per line
-        fit = fit_track(track, data, args.params, bounds=bounds)
-    from ..calibrate_plot import fit_report
+        fit = fit_track(track, data, args.params, bounds=bounds, time_limit=args.time_limit)
+    from ..calibrate_plot import fit_report_png
     head = ["# fitted by `wheelrail fit` from " + os.path.basename(args.track)]
     head += ["# " + line for line in fit.table().splitlines()]
     head += [f"# scatter of the log residuals {fit.scatter:.3g}; {fit.message}"]
     head += ["# WARNING: " + w for w in fit.warnings]
-    write_text(args.output, "\n".join(head) + "\n" + fit.track.to_toml())
-    fit_report(fit, report)
+    png = fit_report_png(fit)
+    with atomic_files() as open_output:  # neither file replaced unless both are written
+        open_output(args.output, what="-o/--output").write(
+            "\n".join(head) + "\n" + fit.track.to_toml())
+        open_output(report, "wb", what="--report").write(png)
     print(fit.table())
     for w in fit.warnings:
-        print(f"wheelrail fit: warning: {w}", file=sys.stderr)
+        print(f"wheelrail fit: warning: {printable(w)}", file=sys.stderr)
     return 0

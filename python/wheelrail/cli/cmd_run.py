@@ -1,11 +1,10 @@
 """wheelrail run: one moving-wheel run as CSV plus a JSON summary on stdout."""
-import json
 import sys
 
 from .. import defaults
 from ..contact import Wheel, check_run_arguments, simulate
 from ..roughness import Roughness
-from .common import add_track_options, output, track_from_args
+from .common import add_track_options, json_summary, output, printable, track_from_args
 from .defect_options import add_defect_options, sources_from_args
 from .vehicle_options import add_vehicle_options, run_vehicle, vehicle_from_args
 
@@ -53,7 +52,7 @@ def run(args):
     vehicle = vehicle_from_args(args)
     if vehicle is not None:
         return run_vehicle(args, track, vehicle, rough, radius)
-    print(f"wheelrail run: {track.name}, {args.speed:g} m/s, {args.length:g} m", file=sys.stderr)
+    print(f"wheelrail run: {printable(track.name)}, {args.speed:g} m/s, {args.length:g} m", file=sys.stderr)
     res = simulate(track, speed=args.speed, roughness=rough, length=args.length, step=args.step,
                    memory=args.memory, wheel=wheel, start=args.start, f_max=args.fmax,
                    progress=sys.stderr.isatty() or args.length >= 200)
@@ -70,5 +69,5 @@ def run(args):
         summary["wheel_radius_m"] = wheel.radius
         summary["impact"] = res.impact_summary()
         summary["impact_times_s"] = [e.time for e in res.impacts()]
-    print(json.dumps(summary, indent=2), file=sys.stderr if args.output == "-" else sys.stdout)
+    print(json_summary(summary), file=sys.stderr if args.output == "-" else sys.stdout)
     return 0

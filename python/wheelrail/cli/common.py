@@ -1,5 +1,7 @@
 """Shared command-line options and output helpers."""
 import contextlib
+import json
+import math
 import sys
 
 from .. import defaults
@@ -45,3 +47,35 @@ def output(path):
     else:
         with atomic_open(path, "w", encoding="utf-8", newline="") as f:
             yield f
+
+
+def printable(text) -> str:
+    """`text` with every control character but newline and tab escaped
+    (\\x1b, \\u009b, ...): a name read from a file cannot send terminal
+    escape codes to the user's terminal."""
+    return "".join(c if c in "\n\t" or (c.isprintable() and not 0x80 <= ord(c) < 0xA0)
+                   else (f"\\x{ord(c):02x}" if ord(c) < 0x100 else f"\\u{ord(c):04x}")
+                   for c in str(text))
+
+
+def _finite_json(value, path, reasons):
+    if isinstance(value, dict):
+        return {k: _finite_json(v, f"{path}.{k}" if path else str(k), reasons)
+                for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_json(v, f"{path}[{i}]", reasons) for i, v in enumerate(value)]
+    if isinstance(value, float) and not math.isfinite(value):
+        reasons[path] = f"{value!r}: not computable for this case"
+        return None
+    return value
+
+
+def json_summary(summary) -> str:
+    """The run summary as strict JSON: a value that is NaN or infinite is
+    written as null and listed, with the reason, under "not_finite" (JSON
+    has no NaN; a reader such as jq or a browser would reject the file)."""
+    reasons = {}
+    clean = _finite_json(summary, "", reasons)
+    if reasons:
+        clean["not_finite"] = reasons
+    return json.dumps(clean, indent=2, allow_nan=False)

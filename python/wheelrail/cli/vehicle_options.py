@@ -2,12 +2,11 @@
 file, docs/vehicle.md) or --wheels N --spacing A (N rigid wheels A m
 apart, the publication's wheel each).  The CSV has one column per wheel
 and quantity; the JSON summary lists each wheel's (wr.TrainResult.summary)."""
-import json
 import sys
 
 from ..train import simulate as simulate_train
 from ..vehicle import Vehicle
-from .common import output
+from .common import json_summary, output, printable
 
 
 def add_vehicle_options(p):
@@ -45,7 +44,7 @@ def run_vehicle(args, track, vehicle, roughness, wheel_radius=None):
     res = simulate_train(track, vehicle, speed=args.speed, roughness=roughness,
                          length=args.length, step=args.step, memory=args.memory,
                          start=args.start, f_max=args.fmax, wheel_radius=wheel_radius)
-    print(f"wheelrail run: {track.name}, {vehicle.name}, {args.speed:g} m/s, {args.length:g} m",
+    print(f"wheelrail run: {printable(track.name)}, {printable(vehicle.name)}, {args.speed:g} m/s, {args.length:g} m",
           file=sys.stderr)
     if args.output:
         N = res.n_wheels
@@ -59,5 +58,5 @@ def run_vehicle(args, track, vehicle, roughness, wheel_radius=None):
                 out.write(fmt % row + "\n")
     summary = res.summary()
     summary.update({"track": track.name, "roughness": args.roughness, "seed": args.seed})
-    print(json.dumps(summary, indent=2), file=sys.stderr if args.output == "-" else sys.stdout)
+    print(json_summary(summary), file=sys.stderr if args.output == "-" else sys.stdout)
     return 0
