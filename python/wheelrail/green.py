@@ -23,6 +23,14 @@ TWO_PI = 2.0 * math.pi
 SHORT_MEMORY_SHARE = 0.8
 
 
+def _lags(memory, speed, step):
+    """Lags of a kernel table, M + 1 (a float when it is beyond any int, so
+    that memory.require refuses it with the numbers instead of an
+    OverflowError: speed = 1e308 m/s)."""
+    lags = memory * speed / step
+    return math.ceil(lags) + 1 if lags < 1e300 else math.inf
+
+
 def check_memory(track, static_sum, phases, memory, speed, stacklevel=3):
     """Warn (errors.ShortMemoryWarning, with the numbers) when the static
     sum of a kernel table is below SHORT_MEMORY_SHARE of the track's static
@@ -153,7 +161,7 @@ class Kernel(NativeObject):
         # the table P x (M + 1) exists three times: in libwr, as .table and in
         # every stepper made from it (libwr caps one copy at 2 GiB)
         phases = math.ceil(track.bay / cfg.step)
-        lags = math.ceil(cfg.memory * cfg.speed / cfg.step) + 1
+        lags = _lags(cfg.memory, cfg.speed, cfg.step)
         require(3 * 8 * phases * lags, f"a kernel table of {phases} x {lags} (memory = "
                                        f"{cfg.memory:g} s, speed = {cfg.speed:g} m/s, "
                                        f"step = {cfg.step:g} m)")

@@ -57,7 +57,11 @@ def physical_memory():
 def parse_size(value, name="memory limit"):
     """Bytes (int, 0 = no limit) from a number or a size text (see the module)."""
     if isinstance(value, numbers.Real) and not isinstance(value, bool):
-        v = float(value)
+        try:
+            v = float(value)
+        except OverflowError:  # an int beyond any double, e.g. 10**400
+            raise _invalid(f"{name} = an integer of {len(str(abs(int(value))))} digits: too "
+                           "large (at most about 1e308 bytes; 0 for no limit)") from None
         if not (math.isfinite(v) and v >= 0):
             raise _invalid(f"{name} = {value!r}: expected a size >= 0 in bytes")
         return int(v)

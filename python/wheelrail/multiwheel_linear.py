@@ -161,11 +161,32 @@ def rail_receptance(track: Track, offsets, f_hz, phases: int = 32,
     return out
 
 
+def _check_tables(tables, n_wheels):
+    """Refuse tables that are not those of n_wheels wheels: a dict keyed by
+    (receiver, source) in 0..n_wheels-1 holding every wheel's own table
+    (tables of fewer wheels would leave the others on a rigid rail)."""
+    if not isinstance(tables, dict) or not tables:
+        raise checks.invalid(f"tables: {checks.shown(tables)}: expected the kernel tables "
+                             "{(i, j): (lag_first, K)} (KernelSet.tables()) or a wr.Track")
+    bad = [k for k in tables if not (isinstance(k, tuple) and len(k) == 2 and
+                                     all(isinstance(i, (int, np.integer)) and 0 <= i < n_wheels
+                                         for i in k))]
+    if bad:
+        raise checks.invalid(f"tables: key {bad[0]!r}: expected a pair (i, j) of wheel indices "
+                             f"0..{n_wheels - 1} (the vehicle has {n_wheels} wheels)")
+    missing = [i for i in range(n_wheels) if (i, i) not in tables]
+    if missing:
+        wheels = 1 + max(max(k) for k in tables)
+        raise checks.invalid(f"tables: no own table (i, i) for wheel(s) {missing}: the tables are "
+                             f"of {wheels} wheel(s), the vehicle has {n_wheels}")
+
+
 def rail_from_tables(tables, n_wheels: int, dt: float, f_hz) -> np.ndarray:
     """A_rail (len(f), N, N), m/N, of the discrete system: tables[(i, j)] =
     (lag_first, K) with K[p, k] the kernel table of receiver i and source
     j at lag lag_first + k; sum_k mean_p K[p, k] zeta^{-(lag_first + k)}."""
     f = np.atleast_1d(np.asarray(f_hz, dtype=float))
+    _check_tables(tables, n_wheels)
     out = np.zeros((f.size, n_wheels, n_wheels), dtype=np.complex128)
     w = TWO_PI * f * dt
     powers = {}  # zeta^{-k} for each lag range, shared by the pairs that have it

@@ -33,7 +33,7 @@ from ._native import (NativeObject, as_double_array, check_error, dptr, dptr_out
 from .contact import (DEFAULT_STEP, RUN_BYTES_PER_STEP, STARTS, Result, Wheel, _divisor_step,
                       check_run_arguments, dt_limit)
 from .defects import MeasuredProfile, WheelFlat
-from .green import check_memory
+from .green import _lags, check_memory
 from .memory import require
 from .track import Track
 from .vehicle import Vehicle
@@ -76,7 +76,7 @@ class KernelSet(NativeObject):
         scfg.causal = 1 if checks.flag(causal, "causal") else 0
         # every pair may keep all lags, and the stepper copies them
         phases = math.ceil(track.bay / cfg.step)
-        lags = math.ceil(cfg.memory * cfg.speed / cfg.step) + 1
+        lags = _lags(cfg.memory, cfg.speed, cfg.step)
         require(2 * 8 * phases * lags * len(offs) ** 2,
                 f"the kernel tables of {len(offs)} wheels ({phases} x {lags} each)")
         arr = np.ascontiguousarray(offs)
@@ -257,11 +257,32 @@ class TrainResult:
 def default_step(track, vehicle: Vehicle, speed: float) -> float:
     """2 mm, or shorter where the stepper needs it: dt within 0.7 of the
     rigid-rail limit of the lightest wheel dof (wr.contact.dt_limit), the
-    step dividing the bay.  wr_train_create checks the real limit."""
+    step dividing the bay and the wheel offsets (_common_step).
+    wr_train_create checks the real limit."""
     wheels = [Wheel(mass=float(vehicle.mass[d, d]), hertz=h, load=max(q, 1.0))
               for d, h, q in zip(vehicle.wheel_dofs, vehicle.hertz, vehicle.static_loads())]
     dt = min(DEFAULT_STEP / speed, 0.7 * min(dt_limit(w) for w in wheels))
-    return _divisor_step(track.bay, speed * dt)
+    return _common_step(track.bay, vehicle.offsets, speed * dt)
+
+
+#: the longest search for a step dividing the bay and the offsets (bay / n
+#: for n up to this many values beyond the first candidate)
+COMMON_STEP_SEARCH = 100000
+
+
+def _common_step(bay, offsets, longest):
+    """The longest step <= `longest` that divides the bay and of which every
+    offset is a multiple (wr_kernel_set_create requires both), found among
+    bay / n; the bay's divisor alone if there is none within
+    COMMON_STEP_SEARCH candidates (the kernel set then names the offset)."""
+    first = _divisor_step(bay, longest)
+    n0 = int(round(bay / first))
+    a = np.asarray(offsets, dtype=float)
+    for n in range(n0, n0 + COMMON_STEP_SEARCH):
+        step = bay / n
+        if np.all(np.abs(a - np.round(a / step) * step) <= 1e-10 * np.maximum(step, np.abs(a))):
+            return step
+    return first
 
 
 def _on_wheel(source) -> bool:
