@@ -26,7 +26,7 @@ from .decay import DecayRate, Propagation, iso3095_decay_limit
 from . import decay
 from . import atomicfile, checks, memory
 from .memory import memory_limit, set_memory_limit
-from .sweep import Case, CaseResult, Excitation, TrackSpec, sweep
+from .sweep import Case, CaseFailure, CaseResult, Excitation, SweepError, TrackSpec, sweep
 from . import facade  # attaches Track.from_toml, track.to_toml, track.finite, ...
 from .facade import simulate  # wheelrail.contact.simulate, or train.simulate with vehicle=
 from .train import KernelSet, TrainResult
@@ -49,7 +49,7 @@ __all__ = [
     "FiniteTrack",
     "DecayRate", "Propagation", "iso3095_decay_limit", "decay", "atomicfile",
     "checks", "memory", "memory_limit", "set_memory_limit",
-    "Case", "CaseResult", "Excitation", "TrackSpec", "sweep",
+    "Case", "CaseFailure", "CaseResult", "Excitation", "SweepError", "TrackSpec", "sweep",
     "receptance_features", "Sensitivity", "sensitivity",
     "fit_track", "FitResult", "ReceptanceData", "DecayRateData", "FeatureData",
     "FitWarning", "IdentifiabilityWarning",

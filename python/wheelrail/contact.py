@@ -102,6 +102,7 @@ def auto_kernel(track, speed: float, wheel: "Wheel | None" = None,
     still shorter, the kernel is rebuilt at 0.9 of wr_contact_dt_guess (the
     limit with the rail as an added mass), or at half the step if that is no
     shorter.  The result divides the bay."""
+    checks.instance(track, Track, "track")
     wheel = wheel or Wheel.paper()
     check_run_arguments(speed, 1.0, DEFAULT_STEP)
     bay = track.bay
@@ -137,6 +138,7 @@ def kernel(track, speed=defaults.KERNEL["speed"], step=None, memory=defaults.KER
     The source recedes at the wheel's speed, so the sum converges; for the
     paper cases at 60 m/s 0.1 s meets 1e-4.
     """
+    checks.instance(track, Track, "track")
     auto = isinstance(memory, str) and memory == "auto"
     if step is None:
         first = auto_kernel(track, speed, wheel, memory=0.025 if auto else memory, **kw)
@@ -187,6 +189,10 @@ class RunArrays:
     def steady(self, skip: float = 0.0):
         """Index slice of the part after `skip` seconds."""
         skip = checks.number(skip, "skip", nonnegative=True, unit="s")
+        n = len(self.t)
+        if skip > 0 and not skip / self.dt < n:  # nothing left: every statistic would be NaN
+            raise checks.invalid(f"skip = {skip:g} s: the run lasts {n * self.dt:.6g} s "
+                                 f"({n} steps of {self.dt:.4g} s); skip less than that")
         return slice(int(math.ceil(skip / self.dt)), None)
 
     def _series(self, quantity, skip):

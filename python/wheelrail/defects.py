@@ -316,6 +316,12 @@ METHODS = {"linear": "WR_INTERP_LINEAR", "pchip": "WR_INTERP_PCHIP"}
 UNITS = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
 
 
+#: largest height (m) in a measured profile file: a worn joint dips a few
+#: mm, a wheel flat about 1 mm per 25 mm of length; 50 mm is far beyond
+#: both and catches millimetres read as metres
+MEASURED_HEIGHT_MAX = 0.05
+
+
 class MeasuredProfile(_Native):
     """A measured profile: positions x (m) and heights z (m, positive
     downward: a dip of the rail, or material missing from the wheel).
@@ -408,6 +414,12 @@ class MeasuredProfile(_Native):
         if len(xs) < 2:
             raise checks.invalid(f"{path}: {len(xs)} data line(s): a measured profile needs at "
                                  "least 2 points")
+        i = int(np.argmax(np.abs(zs)))
+        if abs(zs[i]) > MEASURED_HEIGHT_MAX:
+            raise checks.invalid(
+                f"{path}, line {rows[i + (len(rows) - len(zs))]}: height {abs(zs[i]):g} m "
+                f"(unit = {unit!r}) is above {MEASURED_HEIGHT_MAX:g} m: no rail or wheel profile "
+                "has such a dip or bump; wrong unit? (unit='mm' or 'um')")
         return cls([v for v, _ in xs], zs, on=on, method=method, position=position, rolled=rolled,
                    radius=radius)
 

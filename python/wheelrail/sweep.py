@@ -41,13 +41,14 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from . import checks, defaults
+from . import checks, defaults, errors
+from ._native import lib
 from .checks import invalid as _invalid
 from .contact import RunArrays, Wheel
 from .track import Attachment, Rail, Track
 from .trackfile import load_track, parse_track
 
-__all__ = ["Case", "CaseResult", "Excitation", "TrackSpec", "sweep"]
+__all__ = ["Case", "CaseFailure", "CaseResult", "Excitation", "SweepError", "TrackSpec", "sweep"]
 
 KINDS = ("smooth", "rough")
 
@@ -296,19 +297,68 @@ class CaseResult(RunArrays):
 
 
 # ---------------------------------------------------------------- the sweep
+@dataclasses.dataclass(frozen=True)
+class CaseFailure:
+    """A case of a sweep that could not be run: its index in ``cases``, its
+    description and why (the exception's type and message).  Picklable
+    (strings only), so that it comes back from any worker."""
+
+    index: int
+    case: str
+    error: str
+    message: str
+
+    def __str__(self):
+        return f"cases[{self.index}] ({self.case}): {self.error}: {self.message}"
+
+
+class SweepError(errors.WrRuntimeError):
+    """Some cases of a sweep failed; the others ran.  ``.results`` holds
+    every result in the order of the cases, a CaseFailure for each failed
+    one; ``.failures`` the CaseFailure list."""
+
+    def __init__(self, results, failures):
+        head = f"{len(failures)} of {len(results)} sweep cases failed (the others ran: " \
+               "SweepError.results): "
+        super().__init__(head + "; ".join(str(f) for f in failures), lib.WR_EINVAL)
+        self.results, self.failures = results, failures
+
+
+def _describe(case) -> str:
+    try:
+        return case.describe() if isinstance(case, Case) else repr(case)
+    except Exception:  # a user task whose repr fails must not hide the real error
+        return type(case).__name__
+
+
+def _failure(index, case, exc) -> CaseFailure:
+    return CaseFailure(index, _describe(case), type(exc).__name__, str(exc))
+
+
 def _run_task(items, threads):
     """Worker entry point: one kernel group of Cases, or one generic task.
-    Returns [(index, result), ...]."""
+    Returns [(index, result or CaseFailure), ...]: a failing case is
+    reported, not raised, so that the other cases still run."""
     index0, first = items[0]
     if not isinstance(first, Case):
-        return [(index0, first.run())]
-    track = first.track.build()
-    t0 = time.perf_counter()
-    kernel = first.build_kernel(track, threads=threads)
+        try:
+            return [(index0, first.run())]
+        except Exception as e:
+            return [(index0, _failure(index0, first, e))]
+    try:
+        track = first.track.build()
+        t0 = time.perf_counter()
+        kernel = first.build_kernel(track, threads=threads)
+    except Exception as e:  # no kernel: every case of the group fails, each named
+        return [(index, _failure(index, case, e)) for index, case in items]
     kernel_seconds = time.perf_counter() - t0
     out = []
     for i, (index, case) in enumerate(items):
-        r = case.run(kernel=kernel, track=track, threads=threads)
+        try:
+            r = case.run(kernel=kernel, track=track, threads=threads)
+        except Exception as e:
+            out.append((index, _failure(index, case, e)))
+            continue
         r.kernel_seconds = kernel_seconds if i == 0 else 0.0
         out.append((index, r))
     return out
@@ -362,8 +412,11 @@ def sweep(cases: Sequence, executor: cf.Executor | None = None, *, workers: int 
     progress  called in this process as progress(done, total, result) after
               each case completes (in completion order).
 
-    The first exception raised by a case is re-raised here, after the
-    remaining tasks are cancelled.
+    A case that fails (a bad combination of settings, a singular track)
+    does not stop the others: every case is run, and then, if any failed,
+    SweepError is raised naming each failed case and why; its ``.results``
+    hold the results of the others (a CaseFailure in each failed place).
+    An interrupt (KeyboardInterrupt) cancels the remaining tasks.
     """
     if isinstance(cases, (str, bytes)) or not hasattr(cases, "__iter__"):
         raise _invalid(f"cases = {checks.shown(cases)}: expected a sequence of wr.Case")
@@ -393,7 +446,7 @@ def sweep(cases: Sequence, executor: cf.Executor | None = None, *, workers: int 
         th = threads or os.cpu_count() or 1
         for t in tasks:
             record(_run_task(t, th))
-        return results
+        return _checked(results)
     own = executor is None
     pool = default_executor(min(workers or os.cpu_count() or 1, len(tasks))) if own else executor
     th = threads or 1
@@ -409,4 +462,11 @@ def sweep(cases: Sequence, executor: cf.Executor | None = None, *, workers: int 
     finally:
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
+    return _checked(results)
+
+
+def _checked(results):
+    failures = [r for r in results if isinstance(r, CaseFailure)]
+    if failures:
+        raise SweepError(results, failures)
     return results

@@ -265,20 +265,17 @@ def default_step(track, vehicle: Vehicle, speed: float) -> float:
     return _common_step(track.bay, vehicle.offsets, speed * dt)
 
 
-#: the longest search for a step dividing the bay and the offsets (bay / n
-#: for n up to this many values beyond the first candidate)
-COMMON_STEP_SEARCH = 100000
-
-
 def _common_step(bay, offsets, longest):
     """The longest step <= `longest` that divides the bay and of which every
-    offset is a multiple (wr_kernel_set_create requires both), found among
-    bay / n; the bay's divisor alone if there is none within
-    COMMON_STEP_SEARCH candidates (the kernel set then names the offset)."""
+    offset is a multiple (wr_kernel_set_create requires both), among bay / n
+    down to half the bay's own divisor (at most twice the steps: the cost
+    stays that of the default); the bay's divisor alone if there is none
+    (the kernel set then refuses, naming the offset and its nearest
+    multiple)."""
     first = _divisor_step(bay, longest)
     n0 = int(round(bay / first))
     a = np.asarray(offsets, dtype=float)
-    for n in range(n0, n0 + COMMON_STEP_SEARCH):
+    for n in range(n0, 2 * n0 + 1):
         step = bay / n
         if np.all(np.abs(a - np.round(a / step) * step) <= 1e-10 * np.maximum(step, np.abs(a))):
             return step

@@ -70,7 +70,29 @@ def _fail(message):
     return checks.invalid(message)
 
 
+#: least distance between two wheels (m): wheels are at least about 0.3 m across
+MIN_WHEEL_SPACING = 0.3
+
+
+def _pressing(q, dofs, wheel_dofs):
+    """The static loads q, or WrValueError if one is negative: a vehicle
+    whose springs lift a wheel off a rigid rail has no static contact."""
+    if np.any(q < 0):
+        i = int(np.argmin(q))
+        raise _fail(f"static_loads: wheel {i} (dof {dofs[wheel_dofs[i]]!r}) would carry "
+                    f"{q[i]:.4g} N: the vehicle's forces and springs lift it off the rail "
+                    "(a static load must be >= 0, downward)")
+    return q
+
+
 def _matrix(value, name, n):
+    try:
+        complex_ = np.iscomplexobj(np.asarray(value))
+    except (TypeError, ValueError):
+        complex_ = False
+    if complex_:  # float64 would drop the imaginary part silently
+        raise _fail(f"{name}: complex entries; a {name} matrix is real (a loss factor "
+                    "belongs in the damping matrix)")
     try:
         a = np.array(value, dtype=np.float64)
     except (TypeError, ValueError):
@@ -171,6 +193,13 @@ class Vehicle:
                              for i, a in enumerate(offsets))
         if len(set(self.offsets)) != N:
             raise _fail(f"offsets = {list(self.offsets)}: two wheels at one position")
+        order = sorted(self.offsets)
+        gaps = [b - a for a, b in zip(order, order[1:])]
+        if gaps and min(gaps) < MIN_WHEEL_SPACING:
+            i = int(np.argmin(gaps))
+            raise _fail(f"offsets: wheels at {order[i]:g} m and {order[i + 1]:g} m are "
+                        f"{gaps[i]:.3g} m apart, closer than {MIN_WHEEL_SPACING:g} m (two wheels "
+                        "cannot overlap: the smallest rail wheels are about 0.3 m across)")
         h = [hertz] * N if not hasattr(hertz, "__len__") else list(hertz)
         if len(h) != N:
             raise _fail(f"hertz: {len(h)} values for {N} wheels")
@@ -232,7 +261,7 @@ class Vehicle:
         free = [k for k in range(self.n_dofs) if k not in self.wheel_dofs]
         K, f = self.stiffness, self.force
         if not free:
-            return f[w].copy()
+            return _pressing(f[w].copy(), self.dofs, w)
         Kff = K[np.ix_(free, free)]
         scale = float(np.max(np.abs(Kff)))
         lam = np.linalg.eigvalsh(Kff)
@@ -243,7 +272,7 @@ class Vehicle:
                 + ") are not held by the stiffness matrix (a body without springs)",
                 lib.WR_ESINGULAR)
         xf = np.linalg.solve(Kff, f[free])
-        return f[w] - K[np.ix_(w, free)] @ xf
+        return _pressing(f[w] - K[np.ix_(w, free)] @ xf, self.dofs, w)
 
     # ------------------------------------------------------------ dynamics
     def receptance(self, f_hz) -> np.ndarray:
@@ -251,7 +280,16 @@ class Vehicle:
         H[i, j] is the displacement of wheel i per unit downward force on
         wheel j, S^T (K + i w C - w^2 M)^{-1} S.  Infinite at 0 Hz for a
         vehicle without springs (refused)."""
-        f = np.atleast_1d(np.asarray(f_hz, dtype=np.float64))
+        try:
+            if np.iscomplexobj(np.asarray(f_hz)):
+                raise TypeError
+            f = np.atleast_1d(np.asarray(f_hz, dtype=np.float64))
+        except (TypeError, ValueError):
+            raise _fail(f"f_hz = {checks.shown(f_hz)}: expected real frequencies (Hz)") from None
+        bad = ~(np.isfinite(f) & (f >= 0))
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise _fail(f"f_hz[{i}] = {float(f[i])!r}: frequencies must be finite and >= 0 (Hz)")
         S = self.selection
         out = np.empty((f.size, self.n_wheels, self.n_wheels), dtype=np.complex128)
         for k, fk in enumerate(f):

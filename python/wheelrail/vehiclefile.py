@@ -32,7 +32,7 @@ import tomllib
 
 import numpy as np
 
-from . import errors
+from . import errors, inputfile
 from ._native import lib
 from .trackfile import read_bytes, show, toml_string
 from .vehicle import BUILDERS, DEFAULTS, Vehicle, builder_keys
@@ -95,7 +95,8 @@ def _number_or_list(r, key, v):
 
 def parse_vehicle(text, where: str = "<vehicle>") -> Vehicle:
     """A Vehicle from the text (str or bytes) of a vehicle file."""
-    raw = text.decode("utf-8", errors="replace") if isinstance(text, (bytes, bytearray)) else text
+    raw = inputfile.decode(bytes(text), "vehicle file", where) \
+        if isinstance(text, (bytes, bytearray)) else text
     try:
         data = tomllib.loads(raw)
     except tomllib.TOMLDecodeError as e:
@@ -109,7 +110,9 @@ def parse_vehicle(text, where: str = "<vehicle>") -> Vehicle:
     if len(forms) != 1:
         r.fail("", "expected exactly one of the tables [" + "], [".join(BUILDERS)
                + "] or the matrix form (" + ", ".join(MATRIX_KEYS) + ", [[wheel]])"
-               + (f"; found {', '.join(forms)}" if forms else ""))
+               + (f"; found {', '.join(forms)}" if forms else "")
+               + "".join(f"; unknown key {show(k)}" for k in data
+                         if not forms and k not in ("name", "wheel")))
     form = forms[0]
     allowed = {"name", form} if form != "matrices" else {"name", "wheel", *MATRIX_KEYS}
     for k in data:

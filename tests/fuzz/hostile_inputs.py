@@ -1,19 +1,36 @@
-"""Hostile inputs: bad arguments tried on the Python API and the command line
-as a careless or hostile user would, counting the ones handled cleanly.
+"""Hostile inputs: a table of bad (and a few good) inputs per surface,
+tried as a careless or hostile user would, each outcome classified.
 
-    .venv/bin/python tests/fuzz/hostile_inputs.py [api|cli]     # both by default
+    .venv/bin/python tests/fuzz/hostile_inputs.py [api|cli|files ...]   # all by default
+    .venv/bin/python tests/fuzz/hostile_inputs.py --subprocess cli      # the old CLI tour
 
-Clean, on the API: a wheelrail.WrError whose message names the argument
-(numpy scalars, in the last group, must instead be accepted).  Clean, on
-the command line: exit status 2, no traceback, the last stderr line an error
-line.  Every case that is not clean is printed; the exit status is 1 if any.
-Each process is capped at 6 GiB of address space and each API call at 20 s,
-so a request that would eat the machine shows up as a failure instead.
+Surfaces: the Python API ("api"), the command line run in this process
+("cli"), and track, vehicle, layout, defect and CSV files ("files"; the
+output files of -o too).  Outcomes (OUTCOMES):
+  clean                a typed wheelrail error naming the argument; on the
+                       command line, exit status 2 and one error line
+  accepted correct     a valid input, accepted, and its check holds
+  accepted impossible  a bad input accepted
+  silent wrong         a valid input whose result fails its check
+  unnamed              a wheelrail error that does not name the argument
+  traceback            any other exception (a traceback for the user)
+  hang                 longer than TIMEOUT s
+  crash                the process died (seen only with --subprocess, or
+                       as a failure of the whole test run)
+Entries with ``known`` set are findings owned elsewhere and still open;
+they are counted but do not fail (tests/python/test_hostile_inputs.py
+asserts every other entry is clean or accepted correct).  The exit status
+is 1 if any entry that is not known is neither.
 """
 import concurrent.futures as cf
+import contextlib
+import dataclasses
+import io
+import json
 import os
 import resource
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -23,8 +40,28 @@ import numpy as np
 
 import wheelrail as wr
 
+import wheelrail.atomicfile as af
+from wheelrail import memory as wr_memory
+from wheelrail.cli import main as cli_main
+
 CAP = 6 << 30
-results = []
+TIMEOUT = 20  # s per entry: more is a hang
+OUTCOMES = ("clean", "accepted correct", "accepted impossible", "silent wrong", "unnamed",
+            "traceback", "hang", "crash")
+GOOD = ("clean", "accepted correct")
+
+
+@dataclasses.dataclass
+class Entry:
+    """One hostile input: `fn` is called; `name` must appear in the error
+    (expect "refuse") or `check(result)` must hold (expect "accept")."""
+    surface: str
+    label: str
+    fn: object
+    name: str = ""
+    expect: str = "refuse"
+    check: object = None
+    known: str = ""  # a finding owned elsewhere, still open: reported, not failed
 
 
 def _cap():
@@ -32,32 +69,53 @@ def _cap():
 
 
 def _alarm(*a):
-    raise TimeoutError("took more than 20 s")
+    raise TimeoutError(f"took more than {TIMEOUT} s")
 
 
 BAD = {"None": None, "True": True, "str": "abc", "list": [1.0, 2.0], "dict": {}, "nan": float("nan"),
        "inf": float("inf"), "-1": -1, "0": 0, "huge": 10**400, "1j": 1j, "np.bool": np.bool_(True)}
 
 
-def probe(label, name, fn, bad_keys=None, ok_keys=()):
-    for key in (bad_keys or BAD):
-        if key in ok_keys: continue
-        v = BAD[key]
-        signal.alarm(20)
-        try:
-            fn(v)
-        except wr.WrError as e:
-            named = name in str(e)
-            results.append((label, key, "clean" if named else f"unnamed: {e}"))
-        except Exception as e:
-            results.append((label, key, f"{type(e).__name__}: {str(e)[:90]}"))
-        else:
-            results.append((label, key, "ACCEPTED"))
-        finally:
-            signal.alarm(0)
+def classify(e: Entry):
+    """(outcome, detail) of one entry (see OUTCOMES)."""
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(TIMEOUT)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            out = e.fn()
+    except TimeoutError as x:
+        return "hang", str(x)
+    except wr.WrError as x:
+        if e.expect == "accept":
+            return "traceback", f"refused a valid input: {type(x).__name__}: {x}"
+        return ("clean", "") if e.name.lower() in str(x).lower() else ("unnamed", str(x)[:200])
+    except Exception as x:
+        return "traceback", f"{type(x).__name__}: {str(x)[:200]}"
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+    if e.expect == "refuse":
+        return "accepted impossible", repr(out)[:120]
+    try:
+        ok = e.check(out) if e.check is not None else True
+    except Exception as x:
+        return "silent wrong", f"check raised {type(x).__name__}: {x}"
+    return ("accepted correct", "") if ok else ("silent wrong", repr(out)[:200])
 
 
-def api():
+# ---------------------------------------------------------------- Python API
+def api_entries():
+    entries = []
+
+    def probe(label, name, fn, bad_keys=None, ok_keys=(), valid=()):
+        for key in (bad_keys or BAD):
+            if key in ok_keys:
+                continue
+            v = BAD[key]
+            entries.append(Entry("api", f"{label} = {key}", (lambda v=v: fn(v)), name,
+                                 "accept" if key in valid else "refuse"))
+
     """(tried, not clean) on the Python API."""
     warnings.simplefilter("ignore")
     signal.signal(signal.SIGALRM, _alarm)
@@ -70,7 +128,7 @@ def api():
     intpos = ["None", "True", "str", "list", "dict", "nan", "inf", "-1", "0", "huge", "1j", "np.bool"]
     probe("simulate speed", "speed", lambda v: wr.simulate(track, speed=v, length=0.6, **k_small), pos)
     probe("simulate length", "length", lambda v: wr.simulate(track, length=v, **k_small), pos)
-    probe("simulate step", "step", lambda v: wr.simulate(track, step=v, length=0.6, **k_small), pos)
+    probe("simulate step", "step", lambda v: wr.simulate(track, step=v, length=0.6, **k_small), pos, valid=["None"])
     probe("simulate memory", "memory", lambda v: wr.simulate(track, memory=v, length=0.6, f_max=2000.0), pos)
     probe("simulate f_max", "f_max", lambda v: wr.simulate(track, f_max=v, length=0.6, memory=0.01), pos)
     probe("simulate track", "track", lambda v: wr.simulate(v, length=0.6, **k_small), ["None", "str", "list", "dict", "True", "0"])
@@ -120,14 +178,14 @@ def api():
     probe("decay.grid spacing", "spacing", lambda v: wr.decay.grid(v), pos)
     probe("propagation track", "track", lambda v: wr.decay.propagation(v, [100.0]), ["None", "str", "0"])
     probe("Case speed", "speed", lambda v: wr.Case(track, speed=v), pos)
-    probe("Case seed", "seed", lambda v: wr.Case(track, seed=v), ["None", "True", "str", "list", "nan", "inf", "huge", "1j", "-1", "np.bool"])
-    probe("Case kind", "kind", lambda v: wr.Case(track, kind=v), ["None", "True", "str", "list", "dict", "0"])
+    probe("Case seed", "seed", lambda v: wr.Case(track, seed=v), ["None", "True", "str", "list", "nan", "inf", "huge", "1j", "-1", "np.bool"], valid=["None"])
+    probe("Case kind", "kind", lambda v: wr.Case(track, kind=v), ["None", "True", "str", "list", "dict", "0"], valid=["None"])
     probe("Case start", "start", lambda v: wr.Case(track, start=v), ["None", "True", "str", "list", "dict", "0"])
     probe("Case track", "track", lambda v: wr.Case(v), ["None", "True", "list", "0", "1j"])
-    probe("Case load", "load", lambda v: wr.Case(track, load=v), ["None", "True", "str", "list", "nan", "inf", "-1", "huge", "1j"])
+    probe("Case load", "load", lambda v: wr.Case(track, load=v), ["None", "True", "str", "list", "nan", "inf", "-1", "huge", "1j"], valid=["None"])
     probe("Case adjust_step", "adjust_step", lambda v: wr.Case(track, adjust_step=v), ["None", "str", "list", "nan", "huge", "1j", "-1"])
     probe("Case roughness_options", "roughness_options", lambda v: wr.Case(track, roughness_options=v), ["True", "str", "0", "huge", "1j", "list"])
-    probe("sweep workers", "workers", lambda v: wr.sweep([wr.Case(track, length=0.6, memory=0.01, f_max=2000.0)] * 2, workers=v), ["True", "str", "list", "nan", "-1", "huge", "1j"])
+    probe("sweep workers", "workers", lambda v: wr.sweep([wr.Case(track, length=0.6, memory=0.01, f_max=2000.0)] * 2, workers=v), ["True", "str", "list", "nan", "-1", "huge", "1j"], valid=["huge"])
     probe("sweep threads", "threads", lambda v: wr.sweep([wr.Case(track, length=0.6, memory=0.01, f_max=2000.0)], workers=1, threads=v), ["True", "str", "list", "nan", "-1", "huge", "1j"])
     probe("sweep cases", "cases", lambda v: wr.sweep(v), ["None", "True", "0", "huge", "1j"])
     probe("kernel_from_table dt", "dt", lambda v: wr.kernel_from_table(np.ones((2, 3)) * 1e-9, v, 0.006), pos)
@@ -154,18 +212,68 @@ def api():
         ("Roughness np", lambda: wr.Roughness(d_omega=np.float64(0.05), seed=np.uint64(3), omega_min=np.int64(2), omega_max=np.float64(52.0))),
         ("summary np", lambda: res.summary(skip=np.float32(0.001))),
     ]
-    for label, fn in accept:
+    entries += [Entry("api", label, fn, expect="accept") for label, fn in accept]
+    entries += more_api_entries(track, res)
+    return entries
+
+
+def _finite_summary(s):
+    return all(np.isfinite(v) for v in s.values() if isinstance(v, float))
+
+
+def more_api_entries(track, res):
+    """Findings of the reliability tours: each a plausible mistake that was
+    a silent wrong answer, an impossible result or a traceback."""
+    V = wr.Vehicle
+    K = np.full((4, 10), 1e-10)
+    two = {(0, 0): (0, K), (1, 1): (0, K)}
+    lift = dict(mass=np.diag([1000.0, 100.0]), damping=np.zeros((2, 2)),
+                stiffness=[[1e6, -1e6], [-1e6, 1e6]], force=[-1e5, 3e4], dofs=["b", "w"],
+                wheel_dofs=[1], offsets=[0.0])
+    short = lambda: warnings_as_errors(lambda: wr.kernel(track, memory=1e-4, f_max=2000.0))
+    E = lambda label, fn, name="", **kw: Entry("api", label, fn, name, **kw)
+    return [
+        E("kernel memory = 1e-4 s (ms typed as s)", short, "memory = 0.0001 s"),
+        E("multiwheel_linear.solve: 2-wheel tables, 4-wheel vehicle",
+          lambda: wr.multiwheel_linear.solve(two, V.wheels([0, 2.5, 10, 12.5]), 60.0, [100.0],
+                                             dt=1e-4), "tables"),
+        E("Vehicle.receptance([nan])", lambda: V.bogie().receptance([np.nan]), "f_hz"),
+        E("Vehicle.receptance('x')", lambda: V.bogie().receptance("x"), "f_hz"),
+        E("summary(skip=1e6)", lambda: res.summary(skip=1e6), "skip"),
+        E("summary(skip=0.001)", lambda: res.summary(skip=0.001), expect="accept",
+          check=_finite_summary),
+        E("static_loads of a vehicle lifting its wheel", lambda: V(**lift).static_loads(),
+          "static_loads"),
+        E("Track.from_toml(3) (a file descriptor)", lambda: wr.Track.from_toml(3), "3"),
+        E("Vehicle.from_toml(3)", lambda: wr.Vehicle.from_toml(3), "3"),
+        E("wheels 2 mm apart", lambda: V.wheels([0.0, 0.002]), "offsets"),
+        E("complex mass matrix", lambda: V(**{**lift, "mass": np.diag([1000.0 + 1j, 100.0])}),
+          "mass"),
+        E("speed = 1e308", lambda: wr.simulate(track, speed=1e308, length=0.6), "speed"),
+        E("set_memory_limit(10**400)", lambda: wr.set_memory_limit(10 ** 400), "memory limit"),
+        E("kernel(track=None)", lambda: wr.kernel(None), "track"),
+        E("sweep with one failing case", lambda: wr.sweep(
+            [wr.Case(track, length=0.3, memory=0.02, f_max=2000.0),
+             wr.Case(track, length=0.3, memory=0.02, f_max=2000.0, step=0.0021)], workers=1),
+          "cases[1]"),
+        E("vehicle default step at 1 m/s", lambda: wr.train.default_step(track, V.bogie(), 1.0),
+          expect="accept", check=lambda s: abs(2.5 / s - round(2.5 / s)) < 1e-6 and
+          abs(track.bay / s - round(track.bay / s)) < 1e-6),
+    ]
+
+
+def warnings_as_errors(fn):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", wr.errors.WrWarning)
         try:
-            fn(); results.append((label, "np", "clean"))
-        except Exception as e:
-            results.append((label, "np", f"REFUSED {type(e).__name__}: {str(e)[:80]}"))
-
-    return [r for r in results if r[2] != "clean"]
+            return fn()
+        except wr.errors.WrWarning as w:  # a named warning counts as a clean refusal
+            raise wr.WrValueError(str(w)) from None
 
 
-def cli():
-    """(tried, not clean) on the command line."""
-    D = tempfile.mkdtemp(prefix="wheelrail-hostile-")
+# ---------------------------------------------------------------- command line
+def cli_runs(D):
+    """The argument lists of the command-line tour (all must exit 2)."""
     with open(f"{D}/file.txt", "w") as f:
         f.write("x")
     real_bad = ["nan", "inf", "-inf", "abc", "", "1e400", "0x10", "True", "1,5", "--"]
@@ -221,6 +329,272 @@ def cli():
              ["run", "--dampers", "extra"], ["receptance", "--n", "3", "--n"], ["--version-typo"]]
 
 
+    return runs
+
+
+def run_cli(args):
+    """(status, stdout, stderr) of `wheelrail args` run in this process (the
+    memory limit an argument sets is undone afterwards)."""
+    saved = wr_memory._limit, os.environ.get(wr_memory.ENV)
+    out, err = io.StringIO(), io.StringIO()
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                rc = cli_main([str(a) for a in args])
+            except SystemExit as x:
+                rc = x.code
+    finally:
+        wr_memory._limit = saved[0]
+        if saved[1] is None:
+            os.environ.pop(wr_memory.ENV, None)
+        else:
+            os.environ[wr_memory.ENV] = saved[1]
+    return rc, out.getvalue(), err.getvalue()
+
+
+def _cli_refused(args, name=""):
+    rc, _, err = run_cli(args)
+    lines = err.strip().splitlines()
+    if rc == 2 and lines and lines[-1].startswith(("wheelrail: error:", "error:")) \
+            and "Traceback" not in err:
+        raise wr.WrValueError(lines[-1])  # clean: classify checks the name
+    if rc == 2 or "Traceback" in err:
+        raise RuntimeError(f"status {rc}, stderr {err.strip()[-300:]!r}")
+    return f"status {rc}"
+
+
+def _cli_ok(args, check=None):
+    rc, out, err = run_cli(args)
+    if rc != 0:
+        raise RuntimeError(f"status {rc}: {err.strip()[-300:]}")
+    return out, err
+
+
+def _strict_json(text):
+    return json.loads(text, parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
+
+
+def cli_entries(D):
+    entries = []
+    for args in cli_runs(D):
+        name = next((a.split("=")[0] for a in args if a.startswith("--")), "")
+        entries.append(Entry("cli", " ".join(map(str, args)) or "(no arguments)",
+                             (lambda a=args: _cli_refused(a)), ""))
+    veh = os.path.join(D, "bogie.toml")
+    with open(veh, "w") as f:
+        f.write(wr.Vehicle.bogie().to_toml())
+    esc = os.path.join(D, "escape.toml")
+    with open(esc, "w") as f:
+        f.write('name = "evil \\u001b[2J"\n[cell]\nbay = 0.6\n[[attachment]]\nkind = "spring"\n'
+                'x = 0.0\nk = 1e8\neta = 0.1\n')
+    fast = ["--memory", "0.02", "--fmax", "2000"]
+    E = lambda label, fn, name="", **kw: Entry("cli", label, fn, name, **kw)
+    entries += [
+        E("run --speed 1 --vehicle bogie.toml", lambda: _cli_ok(
+            ["run", "--speed", "1", "--vehicle", veh, "--length", "0.01"] + fast),
+          expect="accept", check=lambda r: _strict_json(r[0])["wheels_count"] == 2),
+        E("run --bay 2.0 (NaN critical speed) prints strict JSON", lambda: _cli_ok(
+            ["run", "--bay", "2.0", "--length", "0.2"] + fast), expect="accept",
+          check=lambda r: _strict_json(r[0])["critical_speed_m_per_s"] is None),
+        E("run --track escape.toml: escape codes in the name", lambda: _cli_ok(
+            ["run", "--track", esc, "--length", "0.6"] + fast), expect="accept",
+          check=lambda r: "\x1b" not in r[1] and "\\x1b[2J" in r[1]),
+        E("run --memory 0.0001 warns", lambda: _cli_ok(
+            ["run", "--memory", "0.0001", "--length", "0.06", "--fmax", "2000"]), expect="accept",
+          check=lambda r: "wheelrail: warning: memory = 0.0001 s" in r[1]),
+        E("--measured /dev/zero", lambda: _cli_refused(["run", "--measured", "/dev/zero"]),
+          "/dev/zero"),
+        E("--defects /dev/zero", lambda: _cli_refused(["run", "--defects", "/dev/zero"]),
+          "/dev/zero"),
+        E("fit --receptance /dev/zero", lambda: _cli_refused(
+            ["fit", "--track", esc, "--receptance", "/dev/zero", "--params", "k", "-o",
+             os.path.join(D, "fit.toml")]), "/dev/zero"),
+    ]
+    return entries
+
+
+# ---------------------------------------------------------------- files
+CELL = "[cell]\nbay = 0.6\n[[attachment]]\nkind = \"spring\"\nx = 0.0\nk = 1e8\neta = 0.1\n"
+
+FILES = {
+    # kind: [(label, bytes, name that the error must contain, known)]
+    "track": [
+        ("empty", b"", "bay", ""),
+        ("binary", bytes(range(256)), "track", ""),
+        ("latin-1 name", b'name = "caf\xe9"\n' + CELL.encode(), "UTF-8", ""),
+        ("negative bay", CELL.replace("0.6", "-0.6").encode(), "bay", ""),
+        ("nan stiffness", CELL.replace("1e8", "nan").encode(), "k", ""),
+        ("1e400 stiffness", CELL.replace("1e8", "1e400").encode(), "k", ""),
+        ("rail E = 1.4e5 Pa", b"[rail]\nE = 1.4e5\n" + CELL.encode(), "E",
+         "rel-c: rail plausibility limits"),
+        ("kappa = 40", b"[rail]\nkappa = 40.0\n" + CELL.encode(), "kappa",
+         "rel-c: rail plausibility limits"),
+        ("attachment outside the cell", CELL.replace("x = 0.0", "x = 0.7").encode(), "x", ""),
+    ],
+    "vehicle": [
+        ("empty", b"", "bogie", ""),
+        ("wheels 2 mm apart", b"[wheels]\noffsets = [0.0, 0.002]\n", "offsets", ""),
+        ("negative spacing", b"[bogie]\nspacing = -1.0\n", "spacing", ""),
+        ("nan mass", b"[bogie]\nwheel_mass = nan\n", "wheel_mass", ""),
+        ("unknown table", b"[bogey]\nspacing = 2.5\n", "bogey", ""),
+        ("binary", b"\x00\xff" * 50, "vehicle", ""),
+    ],
+    "layout": [
+        ("empty", b"", "stretch", ""),
+        ("binary", b"\xfe\xff" * 40, "layout", ""),
+    ],
+    "defects": [
+        ("empty", b"", "source", ""),
+        ("unknown type", b'[[source]]\ntype = "crack"\n', "crack", ""),
+        ("negative flat", b'[[source]]\ntype = "flat"\nlength = -0.05\n', "length", ""),
+        ("measured from /dev/zero",
+         b'[[source]]\ntype = "measured"\nfile = "/dev/zero"\n', "/dev/zero", ""),
+        ("measured from a FIFO", b'[[source]]\ntype = "measured"\nfile = "pipe"\n', "FIFO", ""),
+        ("latin-1", b'# caf\xe9\n[[source]]\ntype = "flat"\nlength = 0.05\n', "UTF-8", ""),
+    ],
+    "measured profile": [
+        ("empty", b"", "2 points", ""),
+        ("one point", b"0,0\n", "2 points", ""),
+        ("positions not increasing", b"0,0\n0.2,0\n0.1,0\n", "line 3", ""),
+        ("nan height", b"0,0\n0.1,nan\n", "line 2", ""),
+        ("three columns", b"0,0,0\n0.1,0,0\n", "line 1", ""),
+        ("heights of 1 m", b"0,0\n0.1,1\n0.2,0\n", "line 2", ""),
+        ("latin-1", b"x,z\n0,0\n0.1,0.001\xe9\n", "UTF-8", ""),
+        ("text in a number", b"x,z\n0,0\n0.1,abc\n", "line 3", ""),
+    ],
+    "receptance csv": [
+        ("empty", b"", "empty", ""),
+        ("header only", b"f_hz,abs_m_per_n\n", "at least 2", ""),
+        ("duplicate column", b"f_hz,f_hz\n1,2\n", "twice", ""),
+        ("zero receptance", b"f_hz,re_m_per_n,im_m_per_n\n100,0,0\n200,1e-9,0\n", "G[0]", ""),
+        ("negative frequency", b"f_hz,abs_m_per_n\n-100,1e-9\n50,1e-9\n", "positive", ""),
+        ("nan", b"f_hz,abs_m_per_n\n100,nan\n200,1e-9\n", "NaN", ""),
+    ],
+}
+
+GOOD_FILES = {
+    "measured profile": [("UTF-8 BOM, no header", b"\xef\xbb\xbf0.0,0.0001\n0.1,0\n0.2,0.0001\n",
+                          lambda p: p.x.size == 3 and p.z[0] == 0.0001)],
+    "track": [("BOM-free track with an escaped name", b'name = "a\\u001bb"\n' + CELL.encode(),
+               lambda t: t.name == "a\x1bb")],
+}
+
+
+def _loaders():
+    from wheelrail.defectfile import load_defects
+    from wheelrail.fitfiles import read_receptance_csv
+    return {"track": wr.Track.from_toml, "vehicle": wr.Vehicle.from_toml,
+            "layout": wr.FiniteTrack.from_toml, "defects": load_defects,
+            "measured profile": wr.MeasuredProfile.from_csv,
+            "receptance csv": read_receptance_csv}
+
+
+def _write(D, kind, label, data):
+    path = os.path.join(D, f"{kind}-{label}".replace(" ", "_").replace("/", "_") + ".in")
+    with open(path, "wb") as f:
+        f.write(data)
+    return path
+
+
+def file_entries(D):
+    load = _loaders()
+    fifo = os.path.join(D, "pipe")
+    if not os.path.exists(fifo):
+        os.mkfifo(fifo)
+    entries = []
+    for kind, items in FILES.items():
+        for label, data, name, known in items:
+            path = _write(D, kind, label, data)
+            entries.append(Entry("files", f"{kind}: {label}", (lambda f=load[kind], p=path: f(p)),
+                                 name, known=known))
+        for label, p, name in (("a FIFO without writer", fifo, "FIFO"),
+                               ("/dev/zero", "/dev/zero", "character device"),
+                               ("a directory", D, "directory"),
+                               ("missing", os.path.join(D, "missing.in"), "missing"),
+                               ("file descriptor 3", 3, "3")):
+            entries.append(Entry("files", f"{kind}: {label}", (lambda f=load[kind], p=p: f(p)), name))
+    for kind, items in GOOD_FILES.items():
+        for label, data, check in items:
+            path = _write(D, kind, label, data)
+            entries.append(Entry("files", f"{kind}: {label}", (lambda f=load[kind], p=path: f(p)),
+                                 expect="accept", check=check))
+    entries += output_entries(D, fifo)
+    return entries
+
+
+def output_entries(D, fifo):
+    """-o and atomic outputs: devices, FIFOs and links are never replaced."""
+    target = os.path.join(D, "target.csv")
+    link = os.path.join(D, "link.csv")
+    dangling = os.path.join(D, "dangling.csv")
+    for p in (link, dangling):
+        if os.path.lexists(p):
+            os.unlink(p)
+    os.symlink(target, link)
+    os.symlink(os.path.join(D, "nowhere", "x.csv"), dangling)
+    dev = os.path.join(D, "full")
+    if os.geteuid() == 0 and not os.path.exists(dev):
+        os.mknod(dev, stat.S_IFCHR | 0o666, os.makedev(1, 7))  # /dev/full's numbers, in tmp
+
+    def through_link():
+        with open(target, "w") as f:
+            f.write("old\n")
+        af.write_text(link, "new\n")
+        return os.path.islink(link) and open(target).read() == "new\n"
+
+    def kept(path, test):
+        def fn():
+            try:
+                return _cli_refused(["roughness", "--length", "0.01", "-o", path])
+            finally:
+                if not test(os.lstat(path).st_mode):
+                    raise RuntimeError(f"{path} was replaced")
+        return fn
+
+    out = [Entry("files", "-o a FIFO", kept(fifo, stat.S_ISFIFO), "FIFO"),
+           Entry("files", "-o a dangling symlink", kept(dangling, stat.S_ISLNK), "does not exist"),
+           Entry("files", "write through a symlink", through_link, expect="accept",
+                 check=bool)]
+    if os.path.exists(dev):
+        out.append(Entry("files", "-o a character device", kept(dev, stat.S_ISCHR), "device"))
+    return out
+
+
+SURFACES = {"api": lambda D: api_entries(), "cli": cli_entries, "files": file_entries}
+
+
+def run(surfaces=("api", "cli", "files"), directory=None):
+    """[(entry, outcome, detail)] of every entry of the surfaces."""
+    D = directory or tempfile.mkdtemp(prefix="wheelrail-hostile-")
+    out = []
+    for s in surfaces:
+        for e in SURFACES[s](D):
+            out.append((e,) + classify(e))
+    return out
+
+
+def counts(results):
+    c = {k: 0 for k in OUTCOMES}
+    for _, outcome, _ in results:
+        c[outcome] += 1
+    return c
+
+
+def report(results, file=sys.stdout):
+    for e, outcome, detail in results:
+        if outcome not in GOOD:
+            tag = f" [known: {e.known}]" if e.known else ""
+            print(f"{e.surface}: {e.label} | {outcome}{tag} | {detail}", file=file)
+    c = counts(results)
+    print(f"tried {len(results)}: " + ", ".join(f"{v} {k}" for k, v in c.items()), file=file)
+    return sum(1 for e, o, _ in results if o not in GOOD and not e.known)
+
+
+def cli_subprocess():
+    """The command-line tour in subprocesses (a crash or a hang shows as such)."""
+    D = tempfile.mkdtemp(prefix="wheelrail-hostile-")
+    runs = cli_runs(D)
+
     def one(args):
         try:
             r = subprocess.run([sys.executable, "-m", "wheelrail.cli"] + args, capture_output=True, text=True, timeout=120,
@@ -237,23 +611,17 @@ def cli():
     return len(res), [(a, s) for a, s in res if s != "clean"]
 
 
+
 def main(argv):
-    which = argv[1:] or ["api", "cli"]
+    args = argv[1:]
     _cap()
-    failed = 0
-    if "api" in which:
-        bad = api()
-        for r in bad:
-            print("api:", " | ".join(r))
-        print(f"API: {len(results)} inputs, {len(results) - len(bad)} clean, {len(bad)} not")
-        failed += len(bad)
-    if "cli" in which:
-        n, bad = cli()
+    if args[:1] == ["--subprocess"]:
+        n, bad = cli_subprocess()
         for a, s in bad:
             print("cli:", " ".join(a), "|", s)
-        print(f"CLI: {n} inputs, {n - len(bad)} clean, {len(bad)} not")
-        failed += len(bad)
-    return 1 if failed else 0
+        print(f"CLI (subprocesses): {n} inputs, {n - len(bad)} clean, {len(bad)} not")
+        return 1 if bad else 0
+    return 1 if report(run(args or ("api", "cli", "files"))) else 0
 
 
 if __name__ == "__main__":

@@ -172,7 +172,9 @@ def test_cli_refusals(tmp_path, cli_refuses):
     bad.write_text("[bogie]\nspacing = -1.0\n")
     assert "bad.toml:2" in cli_refuses("run", "--vehicle", bad)
     assert "either" in cli_refuses("run", "--vehicle", bad, "--wheels", "2", "--spacing", "1")
-    assert "nearest" in cli_refuses("run", "--wheels", "2", "--spacing", "2.501",
+    # 2.501 m runs at a 1 mm step (it divides the bay and the spacing); 2.5001 m
+    # would need 0.1 mm, beyond the default's search (steps down to half)
+    assert "nearest" in cli_refuses("run", "--wheels", "2", "--spacing", "2.5001",
                                     "--length", "0.1", "--memory", "0.03", "--fmax", "5000")
 
 

@@ -14,7 +14,7 @@ import sys
 import warnings
 
 from .. import memory
-from ..errors import WrError
+from ..errors import WrError, WrWarning
 from .common import check_output, printable
 
 
@@ -69,6 +69,7 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 def main(argv=None):
     with warnings.catch_warnings():
         warnings.showwarning = _show_warning
+        warnings.simplefilter("default", WrWarning)  # a result to be used with care: always said
         return _main(argv)
 
 
