@@ -385,7 +385,8 @@ class MeasuredProfile(_Native):
         position not above the previous one) raises WrValueError naming the
         file and its line number; an empty file too."""
         checks.choice(unit, "measured: unit", tuple(UNITS))
-        lines = inputfile.read_text(path, "measured profile", inputfile.DATA_MAX).splitlines()
+        lines = inputfile.read_text(path, "measured profile", inputfile.DATA_MAX,
+                                   inputfile.DATA_EXPANSION).splitlines()
         xs, zs, rows = [], [], []
         for no, line in enumerate(lines, 1):
             text = line.strip()

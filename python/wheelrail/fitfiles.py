@@ -26,7 +26,8 @@ __all__ = ["read_receptance_csv", "read_decay_rate_csv"]
 def _read(path, required_sets, optional=("weight",)):
     """(columns dict name -> array) of a CSV whose header is one of
     required_sets (plus optional columns)."""
-    text = inputfile.read_text(path, "measured data", inputfile.DATA_MAX)
+    text = inputfile.read_text(path, "measured data", inputfile.DATA_MAX,
+                              inputfile.DATA_EXPANSION)
     rows = [r for r in csv.reader(io.StringIO(text, newline=""))
             if r and any(c.strip() for c in r)]
     if not rows:

@@ -23,6 +23,7 @@ import stat
 
 from . import errors
 from ._native import lib
+from .memory import require
 
 __all__ = ["CONFIG_MAX", "DATA_MAX", "read_bytes", "read_text"]
 
@@ -31,6 +32,9 @@ __all__ = ["CONFIG_MAX", "DATA_MAX", "read_bytes", "read_text"]
 CONFIG_MAX = 16 << 20
 #: cap of a data table (measured profile, receptance CSV): a million lines
 DATA_MAX = 64 << 20
+#: memory per byte of a data table once parsed into Python lists of floats
+#: (a 15-byte line "0.1234,0.00056" becomes two floats in a list: ~200 bytes)
+DATA_EXPANSION = 16
 
 _KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
           (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
@@ -71,8 +75,11 @@ def _read_at_most(fd, n, what, name):
     return chunks, size
 
 
-def read_bytes(path, what="file", limit=CONFIG_MAX) -> bytes:
-    """The bytes of the regular file `path`, at most `limit` (see the module doc)."""
+def read_bytes(path, what="file", limit=CONFIG_MAX, expansion=1) -> bytes:
+    """The bytes of the regular file `path`, at most `limit` (see the module
+    doc).  `expansion`: the bytes of memory the caller's parsed form takes
+    per byte of file; size x expansion is checked against the memory limit
+    (wheelrail.memory) before reading."""
     check_path(path, what)
     name = os.fsdecode(path)
     flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
@@ -87,6 +94,7 @@ def read_bytes(path, what="file", limit=CONFIG_MAX) -> bytes:
         if st.st_size > limit:
             raise errors.WrValueError(f"{what} {name}: {st.st_size} bytes, larger than the "
                                       f"{limit} bytes such a file may have", lib.WR_EINVAL)
+        require(st.st_size * expansion, f"reading {what} {name} ({st.st_size} bytes)")
         chunks, size = _read_at_most(fd, limit + 1, what, name)
     finally:
         os.close(fd)
@@ -108,6 +116,6 @@ def decode(raw: bytes, what: str, name) -> str:
     return text[1:] if text.startswith("\ufeff") else text
 
 
-def read_text(path, what="file", limit=CONFIG_MAX) -> str:
-    """The UTF-8 text of the regular file `path` (see the module doc)."""
-    return decode(read_bytes(path, what, limit), what, path)
+def read_text(path, what="file", limit=CONFIG_MAX, expansion=1) -> str:
+    """The UTF-8 text of the regular file `path` (see read_bytes)."""
+    return decode(read_bytes(path, what, limit, expansion), what, path)

@@ -68,7 +68,11 @@ def _cap():
     resource.setrlimit(resource.RLIMIT_AS, (CAP, CAP))
 
 
+_fired = []
+
+
 def _alarm(*a):
+    _fired.append(True)  # a hang, even if a reader wraps the TimeoutError (an OSError)
     raise TimeoutError(f"took more than {TIMEOUT} s")
 
 
@@ -79,19 +83,16 @@ BAD = {"None": None, "True": True, "str": "abc", "list": [1.0, 2.0], "dict": {},
 def classify(e: Entry):
     """(outcome, detail) of one entry (see OUTCOMES)."""
     old = signal.signal(signal.SIGALRM, _alarm)
+    _fired.clear()
     signal.alarm(TIMEOUT)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             out = e.fn()
-    except TimeoutError as x:
-        return "hang", str(x)
-    except wr.WrError as x:
-        if e.expect == "accept":
-            return "traceback", f"refused a valid input: {type(x).__name__}: {x}"
-        return ("clean", "") if e.name.lower() in str(x).lower() else ("unnamed", str(x)[:200])
     except Exception as x:
-        return "traceback", f"{type(x).__name__}: {str(x)[:200]}"
+        if _fired:
+            return "hang", f"took more than {TIMEOUT} s"
+        return _refused(e, x)
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)
@@ -102,6 +103,15 @@ def classify(e: Entry):
     except Exception as x:
         return "silent wrong", f"check raised {type(x).__name__}: {x}"
     return ("accepted correct", "") if ok else ("silent wrong", repr(out)[:200])
+
+
+def _refused(e, x):
+    """The outcome of an entry whose call raised x."""
+    if isinstance(x, wr.WrError):
+        if e.expect == "accept":
+            return "traceback", f"refused a valid input: {type(x).__name__}: {x}"
+        return ("clean", "") if e.name.lower() in str(x).lower() else ("unnamed", str(x)[:200])
+    return "traceback", f"{type(x).__name__}: {str(x)[:200]}"
 
 
 # ---------------------------------------------------------------- Python API

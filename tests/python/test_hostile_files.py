@@ -67,6 +67,19 @@ def test_a_data_file_above_its_cap_is_refused_before_reading(tmp_path):
         wr.MeasuredProfile.from_csv(big)
 
 
+def test_a_data_file_is_checked_against_the_memory_limit(tmp_path):
+    big = tmp_path / "big.csv"
+    with open(big, "wb") as f:
+        f.truncate(40 << 20)  # below the cap, but parsed it takes ~16 bytes per byte
+    previous = wr.set_memory_limit("512M")
+    try:
+        with pytest.raises(wr.WrMemoryError, match=r"reading measured profile .*big.csv "
+                                                   r"\(41943040 bytes\) needs about 640 MiB"):
+            wr.MeasuredProfile.from_csv(big)
+    finally:
+        wr.set_memory_limit(previous)
+
+
 def test_a_utf8_bom_keeps_the_first_point_of_a_headerless_profile(tmp_path):
     p = tmp_path / "bom.csv"
     p.write_bytes(b"\xef\xbb\xbf0.0,0.0001\n0.1,0.0\n0.2,0.0001\n")
