@@ -420,7 +420,59 @@ def cli_entries(D):
             ["fit", "--track", esc, "--receptance", "/dev/zero", "--params", "k", "-o",
              os.path.join(D, "fit.toml")]), "/dev/zero"),
     ]
+    entries += defect_option_entries(D, esc)
     return entries
+
+
+SOURCES_OPEN = "sources: defect source plausibility limits"
+
+
+def defect_option_entries(D, track):
+    """The defect, vehicle and fit options of the command line."""
+    fifo = os.path.join(D, "cli-pipe")
+    if not os.path.exists(fifo):
+        os.mkfifo(fifo)
+    fit = ["fit", "--track", track, "--receptance", track, "--params", "k", "-o",
+           os.path.join(D, "f.toml")]
+    runs = []
+    for v in ("nan", "-0.05", "0", "abc", "inf", "1e300"):
+        runs += [(["run", "--flat-length", v], "length"),
+                 (["run", "--joint", f"{v},0.6,1.0"], "--joint"),
+                 (["run", "--joint", f"0.01,{v},1.0"], "--joint"),
+                 (["run", "--rail-step", f"{v},0.5"], "--rail-step"),
+                 (["run", "--dip", f"{v},0.1,0.5"], "--dip"),
+                 (["run", "--wheel-radius", v, "--flat-length", "0.05"], "--wheel-radius"),
+                 (["run", "--wheels", "2", "--spacing", v], "--spacing"),
+                 (fit + ["--bounds", f"k={v}:1"], ""),
+                 (fit + ["--time-limit", v], "time" if v in ("nan", "-0.05", "0", "abc") else ""),
+                 (["run", "--flat-length", "0.05", "--flat-shape", "rounded",
+                   "--flat-rounded-length", v], "")]
+    runs += [(["run", "--joint", "1,2"], "--joint"), (["run", "--dip", "a,b,c"], "--dip"),
+             (["run", "--vehicle", fifo], "FIFO"), (["receptance", "--layout", fifo], "FIFO"),
+             (["run", "--defects", fifo], "FIFO"), (["run", "--measured", fifo], "FIFO"),
+             (["fit", "--track", fifo, "--receptance", track, "--params", "k", "-o",
+               os.path.join(D, "f.toml")], "FIFO"),
+             (fit[:-2] + ["--report", fifo, "-o", os.path.join(D, "f.toml")], "FIFO"),
+             (["run", "--measured-on", "wheel"], "--measured"),
+             (["run", "--flat-position", "0.3"], "--flat-length"),
+             (["run", "--wheels", "3", "--spacing", "0.1"], "offsets"),
+             (["run", "--speed", "1e308"], "speed"), (["run", "--memory", "1e308"], "memory")]
+    known = {"run --joint 0.01,1e300,1.0": SOURCES_OPEN, "run --dip 1e300,0.1,0.5": SOURCES_OPEN}
+    # the messages name the parameter as the API does ("flat: length = ..."),
+    # so only the FIFO and option entries check a name
+    quick = ["--length", "0.3", "--memory", "0.02", "--fmax", "2000"]  # if it is accepted
+    out = [Entry("cli", " ".join(a), (lambda a=a: _cli_refused(a + quick if a[0] == "run" else a)),
+                 name if name in ("FIFO", "--measured", "--flat-length", "time", "length") else "",
+                 known=known.get(" ".join(a), ""))
+           for a, name in runs if " ".join(a) not in ("run --dip -0.05,0.1,0.5",
+                                                      "run --rail-step -0.05,0.5",
+                                                      "run --rail-step 0,0.5")]
+    fast = ["--length", "0.3", "--memory", "0.02", "--fmax", "2000"]
+    for a in (["run", "--dip", "0.0005,0.1,0.1"], ["run", "--rail-step=-0.0005,0.1"],
+              ["run", "--flat-length", "0.03", "--flat-position", "-0.05"]):
+        out.append(Entry("cli", " ".join(a) + " (valid)", (lambda a=a: _cli_ok(a + fast)),
+                         expect="accept", check=lambda r: _strict_json(r[0])["steps"] > 0))
+    return out
 
 
 # ---------------------------------------------------------------- files

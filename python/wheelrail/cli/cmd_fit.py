@@ -2,6 +2,7 @@
 decay rate (CSV) from a start track (TOML); writes the fitted track (TOML,
 with the fit summary as comments) and a fit report (PNG: measured, start
 and fitted curves, parameters with uncertainties, warnings)."""
+import math
 import os
 import sys
 import warnings
@@ -52,6 +53,8 @@ def _bounds(items):
 
 
 def run(args):
+    if not args.time_limit > 0:  # NaN too; inf: no limit
+        raise ValueError(f"--time-limit {args.time_limit}: must be positive (s)")
     report = args.report or os.path.splitext(args.output)[0] + ".png"
     check_target(report, "--report")
     if args.receptance is None and args.decay_rate is None:
@@ -65,7 +68,8 @@ def run(args):
         data.append(read_decay_rate_csv(args.decay_rate))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", FitWarning)  # printed below, one per line
-        fit = fit_track(track, data, args.params, bounds=bounds, time_limit=args.time_limit)
+        fit = fit_track(track, data, args.params, bounds=bounds,
+                        time_limit=None if args.time_limit == math.inf else args.time_limit)
     from ..calibrate_plot import fit_report_png
     head = ["# fitted by `wheelrail fit` from " + os.path.basename(args.track)]
     head += ["# " + line for line in fit.table().splitlines()]

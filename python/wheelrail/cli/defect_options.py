@@ -51,8 +51,29 @@ def add_defect_options(p):
                    help="defect file: a list of [[source]] tables (docs/defects.md)")
 
 
+#: options that describe a source given by another option: (option, its
+#: default, the attribute, the option they need)
+DEPENDENT = (("--measured-on", "rail", "measured_on", "measured"),
+             ("--measured-method", "linear", "measured_method", "measured"),
+             ("--measured-unit", "m", "measured_unit", "measured"),
+             ("--measured-position", 0.0, "measured_position", "measured"),
+             ("--flat-shape", "sharp", "flat_shape", "flat_length"),
+             ("--flat-rounded-length", None, "flat_rounded_length", "flat_length"),
+             ("--flat-position", 0.0, "flat_position", "flat_length"))
+
+
+def _check_dependent(args):
+    """An option of a source without the source would be ignored: refused."""
+    for option, default, attr, needs in DEPENDENT:
+        if getattr(args, attr) != default and getattr(args, needs) is None:
+            raise ValueError(f"{option} {getattr(args, attr)}: needs --{needs.replace('_', '-')} "
+                             "(without it there is no such source and the option would be "
+                             "ignored)")
+
+
 def sources_from_args(args):
     """(the sum of the sources given, or None; the wheel radius, m)."""
+    _check_dependent(args)
     parts, radius = [], args.wheel_radius
     if radius is not None and not radius > 0:  # before the sources use it
         raise ValueError(f"--wheel-radius {radius}: must be positive (m)")
