@@ -461,7 +461,7 @@ def defect_option_entries(D, track):
     # the messages name the parameter as the API does ("flat: length = ..."),
     # so only the FIFO and option entries check a name
     quick = ["--length", "0.3", "--memory", "0.02", "--fmax", "2000"]  # if it is accepted
-    out = [Entry("cli", " ".join(a), (lambda a=a: _cli_refused(a + quick if a[0] == "run" else a)),
+    out = [Entry("cli", " ".join(a), (lambda a=a: _cli_refused(["run"] + quick + a[1:] if a[0] == "run" else a)),
                  name if name in ("FIFO", "--measured", "--flat-length", "time", "length") else "",
                  known=known.get(" ".join(a), ""))
            for a, name in runs if " ".join(a) not in ("run --dip -0.05,0.1,0.5",
