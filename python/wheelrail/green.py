@@ -31,19 +31,32 @@ def _lags(memory, speed, step):
     return math.ceil(lags) + 1 if lags < 1e300 else math.inf
 
 
-def check_memory(track, static_sum, phases, memory, speed, stacklevel=3):
+#: below this share of the critical speed the moving static deflection is
+#: close to the static one (the check's premise); nearer the critical speed
+#: and above it the sum is not compared
+SHORT_MEMORY_SPEEDS = 0.7
+
+
+def check_memory(track, static_sum, phases, memory, speed, critical_speed=0.0, stacklevel=3):
     """Warn (errors.ShortMemoryWarning, with the numbers) when the static
     sum of a kernel table is below SHORT_MEMORY_SHARE of the track's static
-    receptance G(0) at some phase: the memory is too short."""
+    receptance G(0) at some phase: the memory is too short.  Only below
+    SHORT_MEMORY_SPEEDS of the critical speed (m/s; 0 or NaN: unknown)."""
     if track is None or not np.isfinite(memory):
         return
+    if critical_speed > 0 and not speed < SHORT_MEMORY_SPEEDS * critical_speed:
+        return
+    # at most 16 phases across the cell (the share varies little along it;
+    # each G(0) costs a receptance evaluation)
+    pick = np.unique(np.linspace(0, len(phases) - 1, min(len(phases), 16)).round().astype(int))
+    phases = np.asarray(phases)[pick]
     try:
         g0 = np.array([track.receptance(x, x, [0.0])[0].real for x in phases])
     except errors.WrError:  # no static receptance (e.g. a free rail): nothing to compare
         return
     if not (np.isfinite(g0).all() and (g0 > 0).all()):
         return
-    share = np.asarray(static_sum) / g0
+    share = np.asarray(static_sum)[pick] / g0
     i = int(np.argmin(share))
     if share[i] < SHORT_MEMORY_SHARE:
         warnings.warn(errors.ShortMemoryWarning(
@@ -176,7 +189,9 @@ class Kernel(NativeObject):
         self.speed = cfg.speed
         self.period, self.f_max, self.memory = used.grid.period, used.grid.f_max, used.memory
         self.phase_spacing = used.phase_spacing
-        check_memory(track, self.static_sum, self.phases, self.memory, self.speed)
+        with self._native.use() as kh:
+            v_cr = float(lib.wr_kernel_critical_speed(kh))
+        check_memory(track, self.static_sum, self.phases, self.memory, self.speed, v_cr)
 
     def _adopt(self, h, track):
         """Own the C kernel h; copy its table, dt, step and phases."""

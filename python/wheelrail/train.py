@@ -89,7 +89,7 @@ class KernelSet(NativeObject):
         self.causal = bool(scfg.causal)
         _, own = self.table(0, 0)  # a wheel's own table: the single-wheel kernel's
         check_memory(track, own.sum(axis=1), np.arange(self.phases) * self.step, self.memory,
-                     self.speed)
+                     self.speed, self.critical_speed)
 
     def _adopt(self, h, track):
         self._own(h, lib.wr_kernel_set_destroy, "KernelSet", exclusive=False)

@@ -22,6 +22,9 @@ def test_a_memory_typed_in_ms_as_s_warns_with_the_static_sum():
     with warnings.catch_warnings():
         warnings.simplefilter("error", wr.errors.ShortMemoryWarning)
         k = wr.kernel(track, memory=0.02, **SMALL)  # converged within 1 %: no warning
+        # above the critical speed (236 m/s) the moving deflection is no static one:
+        # not compared (the sum is about 0 there)
+        wr.kernel(track, speed=1500.0, memory=0.004, f_max=3000.0)
     g0 = track.receptance(0.0, 0.0, [0.0])[0].real
     # converged: 1 up to the moving-load amplification (1.0 to 1.2 seen)
     assert 0.95 < k.static_sum[0] / g0 < 1.25
