@@ -3,16 +3,67 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 
 import numpy as np
 
-from . import checks, defaults
+from . import checks, defaults, errors
 from ._native import (NativeObject, as_double_array, check_error, dptr, dptr_out, errmsg_of,
                       ffi, lib, new_error)
 from .memory import require
 from .track import Track
 
 TWO_PI = 2.0 * math.pi
+
+#: least share of the static receptance G(0) that a kernel's static sum
+#: must reach at every phase.  A converged memory gives 1.0 to 1.2 (above
+#: 1 where the moving load amplifies); at 60 m/s on the paper track a
+#: memory of 1 ms gives 0.35 (contact force RMS 24 kN instead of 11 kN)
+#: and 0.1 ms 0.04 (98 kN); 10 ms gives 1.0.
+SHORT_MEMORY_SHARE = 0.8
+
+
+def _lags(memory, speed, step):
+    """Lags of a kernel table, M + 1 (a float when it is beyond any int, so
+    that memory.require refuses it with the numbers instead of an
+    OverflowError: speed = 1e308 m/s)."""
+    lags = memory * speed / step
+    return math.ceil(lags) + 1 if lags < 1e300 else math.inf
+
+
+#: below this share of the critical speed the moving static deflection is
+#: close to the static one (the check's premise); nearer the critical speed
+#: and above it the sum is not compared
+SHORT_MEMORY_SPEEDS = 0.7
+
+
+def check_memory(track, static_sum, phases, memory, speed, critical_speed=0.0, stacklevel=3):
+    """Warn (errors.ShortMemoryWarning, with the numbers) when the static
+    sum of a kernel table is below SHORT_MEMORY_SHARE of the track's static
+    receptance G(0) at some phase: the memory is too short.  Only below
+    SHORT_MEMORY_SPEEDS of the critical speed (m/s; 0 or NaN: unknown)."""
+    if track is None or not np.isfinite(memory):
+        return
+    if critical_speed > 0 and not speed < SHORT_MEMORY_SPEEDS * critical_speed:
+        return
+    # at most 16 phases across the cell (the share varies little along it;
+    # each G(0) costs a receptance evaluation)
+    pick = np.unique(np.linspace(0, len(phases) - 1, min(len(phases), 16)).round().astype(int))
+    phases = np.asarray(phases)[pick]
+    try:
+        g0 = np.array([track.receptance(x, x, [0.0])[0].real for x in phases])
+    except errors.WrError:  # no static receptance (e.g. a free rail): nothing to compare
+        return
+    if not (np.isfinite(g0).all() and (g0 > 0).all()):
+        return
+    share = np.asarray(static_sum)[pick] / g0
+    i = int(np.argmin(share))
+    if share[i] < SHORT_MEMORY_SHARE:
+        warnings.warn(errors.ShortMemoryWarning(
+            f"memory = {memory:g} s at speed = {speed:g} m/s is too short: the kernel's static "
+            f"sum is {share[i]:.3g} of the static receptance G(0) = {g0[i]:.4g} m/N (phase "
+            f"x = {phases[i]:.4g} m; a converged memory gives about 1); the run would be "
+            "wrong. Use the default memory or memory='auto'"), stacklevel=stacklevel)
 
 
 def _grid(cfg, period, f_max):
@@ -123,7 +174,7 @@ class Kernel(NativeObject):
         # the table P x (M + 1) exists three times: in libwr, as .table and in
         # every stepper made from it (libwr caps one copy at 2 GiB)
         phases = math.ceil(track.bay / cfg.step)
-        lags = math.ceil(cfg.memory * cfg.speed / cfg.step) + 1
+        lags = _lags(cfg.memory, cfg.speed, cfg.step)
         require(3 * 8 * phases * lags, f"a kernel table of {phases} x {lags} (memory = "
                                        f"{cfg.memory:g} s, speed = {cfg.speed:g} m/s, "
                                        f"step = {cfg.step:g} m)")
@@ -138,6 +189,9 @@ class Kernel(NativeObject):
         self.speed = cfg.speed
         self.period, self.f_max, self.memory = used.grid.period, used.grid.f_max, used.memory
         self.phase_spacing = used.phase_spacing
+        with self._native.use() as kh:
+            v_cr = float(lib.wr_kernel_critical_speed(kh))
+        check_memory(track, self.static_sum, self.phases, self.memory, self.speed, v_cr)
 
     def _adopt(self, h, track):
         """Own the C kernel h; copy its table, dt, step and phases."""
