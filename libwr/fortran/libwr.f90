@@ -164,6 +164,30 @@ module libwr
       integer(c_int) :: wr_attachment_kind_lookup
     end function wr_attachment_kind_lookup
 
+    function wr_rail_param_count() bind(c, name="wr_rail_param_count")
+      import :: c_int
+      integer(c_int) :: wr_rail_param_count
+    end function wr_rail_param_count
+
+    function wr_rail_param_name(i) bind(c, name="wr_rail_param_name")
+      import :: c_int, c_ptr
+      integer(c_int), value :: i
+      type(c_ptr) :: wr_rail_param_name
+    end function wr_rail_param_name
+
+    function wr_rail_param_unit(i) bind(c, name="wr_rail_param_unit")
+      import :: c_int, c_ptr
+      integer(c_int), value :: i
+      type(c_ptr) :: wr_rail_param_unit
+    end function wr_rail_param_unit
+
+    function wr_rail_param_range(i, lo, hi) bind(c, name="wr_rail_param_range")
+      import :: c_int, c_double
+      integer(c_int), value :: i
+      real(c_double), intent(out) :: lo, hi
+      integer(c_int) :: wr_rail_param_range
+    end function wr_rail_param_range
+
     function wr_attachment_param_count(kind) bind(c, name="wr_attachment_param_count")
       import :: c_int
       integer(c_int), value :: kind

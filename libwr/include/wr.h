@@ -109,6 +109,33 @@ typedef struct wr_rail {
     double eta;           /* loss factor of E and G, - (must be > 0) */
 } wr_rail;
 
+/*
+ * Plausibility limits of a rail (checked by wr_track_create, the finite
+ * stretch and the file readers; closed ranges, every value finite):
+ *
+ *   E              [1e9, 1e13] Pa       hard polymers .. ten times diamond
+ *   G              [1e9/3, DBL_MAX] Pa  and G >= E / 3 (Poisson ratio
+ *                                       E / 2G - 1 <= 1/2); no upper limit:
+ *                                       shear-rigid is the Euler-Bernoulli limit
+ *   rho            [100, 3e4] kg/m^3    foams .. osmium
+ *   area           [1e-5, 1] m^2        a 10 mm^2 wire .. a girder
+ *   second_moment  [1e-12, 1] m^4
+ *   kappa          [0.05, 1] -          effective shear area / area <= 1
+ *   eta            [0, 10] -            (> 0 on a periodic track)
+ *
+ * They are wide on purpose: they catch a value typed in the wrong unit
+ * (210 for 210 GPa, 7.85 for 7850 kg/m^3), not unusual materials.  The
+ * functions below give the table (index i = 0 .. count - 1 in the order
+ * above) so that front ends state the same limits.
+ */
+WR_API int wr_rail_param_count(void);
+/** Name ("E") and unit ("Pa") of rail parameter i, or NULL. */
+WR_API const char *wr_rail_param_name(int i);
+WR_API const char *wr_rail_param_unit(int i);
+/** The closed range [lo, hi] of rail parameter i.  @return WR_OK, or
+ *  WR_EINVAL (no such parameter, or a NULL output). */
+WR_API int wr_rail_param_range(int i, double *lo, double *hi);
+
 /* ------------------------------------------------------------------ */
 /* Attachments (libwr/src/attachment.c holds the table of kinds)       */
 /* ------------------------------------------------------------------ */
@@ -136,7 +163,11 @@ typedef struct wr_rail {
  * Measured kind.  `points` holds n_points rows (freq, k_real, k_imag):
  * frequencies finite, >= 0 and strictly increasing, at least 2 rows, every
  * value finite, k_imag >= 0 (a passive element dissipates energy), and
- * k_imag = 0 on a row at freq = 0 (a static stiffness is real).  With
+ * k_imag = 0 on a row at freq = 0 (a static stiffness is real), and k_real
+ * >= 0 on the first row (it is held down to 0 Hz: the static stiffness of a
+ * passive element is not negative).  k_real may be negative on later rows:
+ * an element with internal mass does that above its resonance (the sleeper
+ * kind's K is negative from ~90 Hz on the publication's track).  With
  * f = |omega| / 2 pi, K is interpolated linearly in f (real and imaginary
  * parts separately) between rows; below the first row and above the last it
  * is held at that row's value.  For omega < 0, K(omega) = conj K(-omega);
@@ -241,9 +272,13 @@ WR_API wr_attachment wr_attachment_measured(double x, size_t n_points, const dou
  *  array of n_attachments entries, or NULL) and wr_track_config_free only
  *  resets the fields.  Do not copy an owning configuration by value (two
  *  owners); use wr_track_config_copy.  wr_track_create copies everything. */
+/** Longest cell (m): a support less often than every kilometre is no
+ *  track (and the cell's positions stay well within WR_POSITION_MAX). */
+#define WR_BAY_MAX 1e3
+
 typedef struct wr_track_config {
     wr_rail rail;
-    double bay;                 /* cell length, m */
+    double bay;                 /* cell length, m, in (0, WR_BAY_MAX] */
     int n_attachments;          /* >= 0 */
     wr_attachment *attachments; /* n_attachments entries, any order */
     int capacity;               /* owned entries (0: not owned), see above */

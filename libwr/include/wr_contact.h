@@ -62,10 +62,15 @@ extern "C" {
 
 typedef enum wr_start { WR_START_STATIC = 0, WR_START_REST = 1 } wr_start;
 
+/* Plausibility limits: a wheel heavier than 100 t (a whole loaded wagon)
+ * or a static wheel load above 10 MN (1000 t) is a units slip. */
+#define WR_MASS_MAX 1e5 /* kg */
+#define WR_LOAD_MAX 1e7 /* N */
+
 typedef struct wr_contact_config {
-    double wheel_mass; /* M_w, kg (> 0) */
+    double wheel_mass; /* M_w, kg, in (0, WR_MASS_MAX] */
     double hertz;      /* C_H, N/m^1.5 (> 0) */
-    double load;       /* Q0, N (>= 0) */
+    double load;       /* Q0, N, in [0, WR_LOAD_MAX] */
     int start;         /* a wr_start */
     int phase0;        /* bay phase of step 0, 0 <= phase0 < P */
 } wr_contact_config;

@@ -84,7 +84,8 @@ typedef struct wr_finite_end {
 typedef struct wr_finite_config {
     wr_rail rail;           /* rail of the stretch (eta = 0 allowed here, not
                                in a periodic track: wr_track_config_check) */
-    double x_start, x_end;  /* the stretch, m, x_start < x_end */
+    double x_start, x_end;  /* the stretch, m, x_start < x_end, both within
+                               +-WR_POSITION_MAX */
     size_t n_attachments;
     const wr_attachment *attachments; /* n_attachments entries, any order;
                                          x is ABSOLUTE, in [x_start, x_end] */

@@ -41,10 +41,17 @@
 extern "C" {
 #endif
 
+/* Plausibility limits (refused beyond, naming the field): a moving load
+ * faster than twice the longitudinal wave speed of steel (5.2 km/s) is no
+ * vehicle, and a track response lasting longer than 10 s is no damped
+ * track (the publication's decays in milliseconds). */
+#define WR_SPEED_MAX 1e4  /* m/s */
+#define WR_MEMORY_MAX 10.0 /* s */
+
 typedef struct wr_kernel_config {
-    double speed;  /* V, m/s, > 0 */
+    double speed;  /* V, m/s, in (0, WR_SPEED_MAX] */
     double step;   /* travel per step V dt, m (the paper: 0.002) */
-    double memory; /* s: lags k = 0..M with M = ceil(memory / dt) */
+    double memory; /* s, in (0, WR_MEMORY_MAX]: lags k = 0..M with M = ceil(memory / dt) */
     int adjust_step; /* if nonzero, round P = bay/step to the nearest
                         integer and use step = bay/P; else refuse a step
                         that does not divide the bay (1e-9 relative) */
@@ -107,7 +114,8 @@ WR_API wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config
 WR_API void wr_kernel_destroy(wr_kernel *k);
 
 /** A kernel from a table of your own (e.g. another rail model): P phases,
- *  `lags` = M + 1 lags, step time dt (s) and travel per step (m); the table
+ *  `lags` = M + 1 lags, step time dt (s, in (0, 1]) and travel per step (m,
+ *  in (0, WR_BAY_MAX]); the table
  *  [P][lags] (m/N) is copied.  @return the kernel or NULL with *err. */
 WR_API wr_kernel *wr_kernel_from_table(int phases, int lags, double dt, double step,
                                        const double *table, wr_error *err);

@@ -363,6 +363,15 @@ static int check_table(const kind_spec *s, const wr_attachment *a, const char *w
             return wr__err(err, WR_EINVAL,
                            "%s%s%s[%zu] = %g N/m: must be >= 0 (a passive element dissipates)",
                            where, dot, s->col[2].name, i, r[2]);
+        /* Re K < 0 is allowed above 0 Hz (an element with internal mass
+         * above its resonance: the sleeper and damper kinds do it too), but
+         * the first row, held down to 0 Hz, is the static stiffness, which
+         * a passive element cannot have negative. */
+        if (i == 0 && r[1] < 0)
+            return wr__err(err, WR_EINVAL,
+                           "%s%s%s[0] = %g N/m: the static stiffness (the first row, held down "
+                           "to 0 Hz) must be >= 0 (start the table at 0 Hz; 0 for an absorber)",
+                           where, dot, s->col[1].name, r[1]);
         if (r[0] == 0 && r[2] != 0)
             return wr__err(err, WR_EINVAL,
                            "%s%s%s[%zu] = %g N/m at %s = 0: a static stiffness is real (must "

@@ -43,13 +43,14 @@ struct wr_contact {
 
 static int check_config(const wr_contact_config *cfg, wr_error *err)
 {
-    if (!wr__finite(cfg->wheel_mass) || cfg->wheel_mass <= 0)
-        return wr__err(err, WR_EINVAL, "wheel_mass = %g kg: must be positive and finite",
-                       cfg->wheel_mass);
+    if (!wr__finite(cfg->wheel_mass) || cfg->wheel_mass <= 0 || cfg->wheel_mass > WR_MASS_MAX)
+        return wr__err(err, WR_EINVAL, "wheel_mass = %g kg: must be in (0, %g] kg (WR_MASS_MAX)",
+                       cfg->wheel_mass, WR_MASS_MAX);
     if (!wr__finite(cfg->hertz) || cfg->hertz <= 0)
         return wr__err(err, WR_EINVAL, "hertz = %g N/m^1.5: must be positive and finite", cfg->hertz);
-    if (!wr__finite(cfg->load) || cfg->load < 0)
-        return wr__err(err, WR_EINVAL, "load = %g N: must be >= 0 and finite", cfg->load);
+    if (!wr__finite(cfg->load) || cfg->load < 0 || cfg->load > WR_LOAD_MAX)
+        return wr__err(err, WR_EINVAL, "load = %g N: must be in [0, %g] N (WR_LOAD_MAX)", cfg->load,
+                       WR_LOAD_MAX);
     if (cfg->start != WR_START_STATIC && cfg->start != WR_START_REST)
         return wr__err(err, WR_EINVAL, "start = %d: must be WR_START_STATIC or WR_START_REST",
                        cfg->start);

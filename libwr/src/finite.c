@@ -216,9 +216,10 @@ static int check_config(const wr_finite_config *cfg, wr_error *err)
      * resonances, refused only exactly on them); its periodic ends may not. */
     if ((st = wr__rail_check(&cfg->rail, "rail", 0, err)))
         return st;
-    if (!wr__finite(cfg->x_start) || !wr__finite(cfg->x_end))
-        return wr__err(err, WR_EINVAL, "x_start = %g m, x_end = %g m: must be finite",
-                       cfg->x_start, cfg->x_end);
+    if (!wr__finite(cfg->x_start) || !wr__finite(cfg->x_end) ||
+        fabs(cfg->x_start) > WR_POSITION_MAX || fabs(cfg->x_end) > WR_POSITION_MAX)
+        return wr__err(err, WR_EINVAL, "x_start = %g m, x_end = %g m: must be finite and within "
+                       "+-%g m (WR_POSITION_MAX)", cfg->x_start, cfg->x_end, WR_POSITION_MAX);
     length = cfg->x_end - cfg->x_start;
     if (!(length > 0))
         return wr__err(err, WR_EINVAL,

@@ -279,12 +279,14 @@ static int check_config(const wr_track *t, const wr_kernel_config *cfg, wr_error
     if (!cfg)
         return wr__err(err, WR_EINVAL, "kernel config is NULL");
     bay = t->cfg.bay;
-    if (!wr__finite(cfg->speed) || cfg->speed <= 0)
-        return wr__err(err, WR_EINVAL, "speed = %g m/s: must be positive and finite", cfg->speed);
+    if (!wr__finite(cfg->speed) || cfg->speed <= 0 || cfg->speed > WR_SPEED_MAX)
+        return wr__err(err, WR_EINVAL, "speed = %g m/s: must be in (0, %g] m/s (WR_SPEED_MAX)",
+                       cfg->speed, WR_SPEED_MAX);
     if (!wr__finite(cfg->step) || cfg->step <= 0 || cfg->step > bay)
         return wr__err(err, WR_EINVAL, "step = %g m: must be in (0, bay = %g]", cfg->step, bay);
-    if (!wr__finite(cfg->memory) || cfg->memory <= 0)
-        return wr__err(err, WR_EINVAL, "memory = %g s: must be positive and finite", cfg->memory);
+    if (!wr__finite(cfg->memory) || cfg->memory <= 0 || cfg->memory > WR_MEMORY_MAX)
+        return wr__err(err, WR_EINVAL, "memory = %g s: must be in (0, %g] s (WR_MEMORY_MAX)",
+                       cfg->memory, WR_MEMORY_MAX);
     if (cfg->threads < 1 || cfg->threads > 64)
         return wr__err(err, WR_EINVAL, "threads = %d: must be in [1, 64]", cfg->threads);
     if (!wr__finite(cfg->phase_spacing) || cfg->phase_spacing < 0 || cfg->phase_spacing > bay / 8)
@@ -543,8 +545,10 @@ wr_kernel *wr_kernel_from_table(int phases, int lags, double dt, double step, co
                 phases, lags);
         return NULL;
     }
-    if (!wr__finite(dt) || dt <= 0 || !wr__finite(step) || step <= 0) {
-        wr__err(err, WR_EINVAL, "dt = %g s, step = %g m: must be positive and finite", dt, step);
+    if (!wr__finite(dt) || dt <= 0 || dt > 1.0 || !wr__finite(step) || step <= 0 ||
+        step > WR_BAY_MAX) {
+        wr__err(err, WR_EINVAL, "dt = %g s, step = %g m: must be in (0, 1] s and (0, %g] m "
+                "(WR_BAY_MAX)", dt, step, WR_BAY_MAX);
         return NULL;
     }
     if (!table) {

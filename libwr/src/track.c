@@ -1,7 +1,9 @@
 /* track.c — the periodic track model: rail, cell, the configuration's
  * attachment array (owned or caller-owned, see wr.h), presets, checks.
  * The attachment kinds themselves live in attachment.c. */
+#include <float.h>
 #include <limits.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,12 +34,20 @@ void wr_track_config_init(wr_track_config *cfg)
 }
 
 /* Deep copy of a's table into fresh memory (a->points replaced); WR_OK or
- * WR_ENOMEM.  Kinds without a table, or an empty table, copy nothing. */
+ * WR_ENOMEM.  Kinds without a table copy nothing.  An owned table kind
+ * never keeps the caller's pointer: an empty table (0 rows, or points NULL)
+ * becomes points = NULL, which wr_track_config_free then leaves alone
+ * (before, 0 rows kept the caller's pointer and freeing the configuration
+ * freed memory it never owned). */
 static int own_table(wr_attachment *a)
 {
     double *p;
-    if (!wr__attachment_has_table(a) || !a->points || a->n_points == 0)
+    if (!wr__attachment_has_table(a))
         return WR_OK;
+    if (!a->points || a->n_points == 0) {
+        a->points = NULL;
+        return WR_OK;
+    }
     if (a->n_points > (size_t)-1 / (3 * sizeof(double)))
         return WR_ENOMEM;
     p = malloc(3 * a->n_points * sizeof *p);
@@ -181,20 +191,75 @@ static int check_positive(wr_error *err, const char *where, const char *name, do
     return WR_OK;
 }
 
+/* Plausibility limits of the rail's parameters (wr.h states them).  They
+ * are wide: their purpose is to catch a value typed in the wrong unit (GPa
+ * or MPa as Pa, g/cm^3 as kg/m^3, cm^2 as m^2), which the solvers would
+ * otherwise turn into a plausible-looking wrong answer, not to police
+ * materials.  Each range is closed. */
+typedef struct rail_spec {
+    const char *name, *unit;
+    size_t offset; /* of the double in wr_rail */
+    double lo, hi;
+    const char *why; /* the reason, quoted in the message */
+} rail_spec;
+
+static const rail_spec rail_specs[] = {
+    {"E", "Pa", offsetof(wr_rail, E), 1e9, 1e13,
+     "from hard polymers to ten times diamond's 1.2e12 Pa"},
+    {"G", "Pa", offsetof(wr_rail, G), 1e9 / 3.0, DBL_MAX,
+     "the lowest E / 3; no upper limit, a shear-rigid rail is the Euler-Bernoulli limit"},
+    {"rho", "kg/m^3", offsetof(wr_rail, rho), 100.0, 3e4, "from foams to osmium's 22.6e3 kg/m^3"},
+    {"area", "m^2", offsetof(wr_rail, area), 1e-5, 1.0,
+     "from a 10 mm^2 wire to a 1 m^2 girder; a rail is ~6e-3 m^2"},
+    {"second_moment", "m^4", offsetof(wr_rail, second_moment), 1e-12, 1.0,
+     "from a 1 mm wire to a girder; a rail is ~2e-5 m^4"},
+    {"kappa", "-", offsetof(wr_rail, kappa), 0.05, 1.0,
+     "a shear coefficient is effective shear area over area: at most 1, thin-walled sections "
+     "~0.2-0.5"},
+    {"eta", "-", offsetof(wr_rail, eta), 0.0, 10.0, "a loss factor, as the attachments'"},
+};
+
+#define N_RAIL ((int)(sizeof rail_specs / sizeof rail_specs[0]))
+
+int wr_rail_param_count(void) { return N_RAIL; }
+
+const char *wr_rail_param_name(int i) { return i >= 0 && i < N_RAIL ? rail_specs[i].name : NULL; }
+
+const char *wr_rail_param_unit(int i) { return i >= 0 && i < N_RAIL ? rail_specs[i].unit : NULL; }
+
+int wr_rail_param_range(int i, double *lo, double *hi)
+{
+    if (i < 0 || i >= N_RAIL || !lo || !hi)
+        return WR_EINVAL;
+    *lo = rail_specs[i].lo;
+    *hi = rail_specs[i].hi;
+    return WR_OK;
+}
+
+static double rail_value(const wr_rail *r, int i)
+{
+    double v;
+    memcpy(&v, (const char *)r + rail_specs[i].offset, sizeof v);
+    return v;
+}
+
 int wr__rail_check(const wr_rail *r, const char *where, int need_loss, wr_error *err)
 {
-    int st;
-    if ((st = check_positive(err, where, "E", r->E)) ||
-        (st = check_positive(err, where, "G", r->G)) ||
-        (st = check_positive(err, where, "rho", r->rho)) ||
-        (st = check_positive(err, where, "area", r->area)) ||
-        (st = check_positive(err, where, "second_moment", r->second_moment)) ||
-        (st = check_positive(err, where, "kappa", r->kappa)))
-        return st;
-    /* Loss factors follow the attachments' rule [0, 10]. */
-    if (!wr__finite(r->eta) || r->eta < 0 || r->eta > 10)
-        return wr__err(err, WR_EINVAL, "%s.eta = %g: loss factor must be in [0, 10]", where,
-                       r->eta);
+    int i;
+    for (i = 0; i < N_RAIL; i++) {
+        const rail_spec *s = &rail_specs[i];
+        double v = rail_value(r, i);
+        if (!wr__finite(v))
+            return wr__err(err, WR_EINVAL, "%s.%s = %g: must be finite", where, s->name, v);
+        if (v < s->lo || v > s->hi)
+            return wr__err(err, WR_EINVAL, "%s.%s = %g: must be in [%g, %g] %s (%s)", where,
+                           s->name, v, s->lo, s->hi, s->unit, s->why);
+    }
+    /* An isotropic solid has a Poisson ratio E / 2G - 1 of at most 1/2. */
+    if (r->G < r->E / 3.0)
+        return wr__err(err, WR_EINVAL,
+                       "%s.G = %g Pa: must be at least E / 3 = %g Pa (Poisson ratio E / 2G - 1 "
+                       "= %g above 1/2)", where, r->G, r->E / 3.0, r->E / (2.0 * r->G) - 1.0);
     if (need_loss && r->eta == 0)
         return wr__err(err, WR_EINVAL,
                        "%s.eta = 0: a periodic track needs a rail loss factor in (0, 10] (it "
@@ -253,6 +318,9 @@ int wr_track_config_check(const wr_track_config *cfg, wr_error *err)
     if ((st = wr__rail_check(&cfg->rail, "rail", 1, err)) ||
         (st = check_positive(err, "", "bay", cfg->bay)))
         return st;
+    if (cfg->bay > WR_BAY_MAX)
+        return wr__err(err, WR_EINVAL, "bay = %g m: must be at most %g m (WR_BAY_MAX)", cfg->bay,
+                       WR_BAY_MAX);
     if (cfg->n_attachments < 0)
         return wr__err(err, WR_EINVAL, "n_attachments = %d: must be >= 0", cfg->n_attachments);
     if (cfg->n_attachments > 0 && !cfg->attachments)

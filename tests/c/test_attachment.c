@@ -200,11 +200,28 @@ static void bad_tables(void)
         {5, INFINITY, "attachments[2].k_imag[1] = inf N/m: must be finite", "inf k_imag"},
         {5, -3e7, "attachments[2].k_imag[1] = -3e+07 N/m: must be >= 0", "active element"},
         {2, 1e6, "attachments[2].k_imag[0] = 1e+06 N/m at freq = 0", "complex static row"},
+        {1, -3e8, "attachments[2].k_real[0] = -3e+08 N/m: the static stiffness", "negative static"},
     };
     for (j = 0; j < (int)(sizeof cases / sizeof cases[0]); j++) {
         memcpy(b, ok, sizeof b);
         b[cases[j].at] = cases[j].v;
         bad_table(b, 3, cases[j].want, cases[j].what);
+    }
+    {
+        /* Re K < 0 above 0 Hz is a mass-like element above its resonance:
+         * accepted (the sleeper kind itself has it above ~90 Hz). */
+        wr_attachment a = wr_attachment_measured(0, 3, b), sl = paper_sleeper(0);
+        wr_error e;
+        double k[2];
+        memcpy(b, ok, sizeof b);
+        b[4] = -1e8;
+        b[1] = 0.0; /* an absorber's static stiffness */
+        int st = wr_attachment_check(&a, "a", &e);
+        wrt_check(st == WR_OK, "a table with Re K = 0 at 0 Hz and < 0 at 100 Hz is accepted (%s)",
+                  st ? e.message : "ok");
+        st = wr_attachment_stiffness(&sl, WRT_TWO_PI * 200, k);
+        wrt_check(st == WR_OK && k[0] < 0, "as the sleeper kind's own Re K(200 Hz) = %g N/m < 0",
+                  k[0]);
     }
     bad_table(ok, 1, "attachments[2].n_points = 1: a measured table needs 2", "one row");
     bad_table(ok, 0, "n_points = 0", "no row");
@@ -500,8 +517,51 @@ static void ownership(void)
     wr_track_destroy(t);
 }
 
+/* An empty measured table (0 rows) must not make an owning configuration
+ * hold the caller's pointer: config_add, config_copy and the caller-owned
+ * array taken over by config_add would then free the caller's memory
+ * (a double free under ASan; here, the caller's heap array is freed by the
+ * test itself afterwards, so the sanitizer sees it). */
+static void ownership_empty_table(void)
+{
+    double *heap = malloc(6 * sizeof *heap);
+    wr_attachment m, s = paper_sleeper(0.3), own[1];
+    wr_track_config c, d;
+    wr_error e;
+    wr_track *t;
+    int st;
+    if (!heap) {
+        wrt_check(0, "out of memory");
+        return;
+    }
+    m = wr_attachment_measured(0.1, 0, heap);
+    wr_track_config_init(&c);
+    st = wr_track_config_add(&c, &m);
+    wrt_check(st == WR_OK && c.attachments[0].points == NULL,
+              "config_add of a 0-row table keeps no pointer to the caller's memory");
+    st = wr_track_config_copy(&d, &c);
+    wrt_check(st == WR_OK && d.attachments[0].points == NULL, "config_copy likewise");
+    t = wr_track_create(&c, &e);
+    wrt_check(!t && wrt_has(&e, "attachments[0].n_points = 0"),
+              "the track refuses the empty table naming it: \"%s\"", e.message);
+    wr_track_config_free(&d);
+    wr_track_config_free(&c);
+    own[0] = m; /* a caller-owned array taken into owned memory by config_add */
+    wr_track_config_init(&c);
+    c.attachments = own;
+    c.n_attachments = 1;
+    st = wr_track_config_add(&c, &s);
+    wrt_check(st == WR_OK && c.attachments[0].points == NULL && own[0].points == heap,
+              "config_add taking over a caller-owned array does not adopt its empty table");
+    wr_track_config_free(&c);
+    heap[0] = 1.0; /* still ours: a use after free under ASan if the library freed it */
+    free(heap);
+    wrt_check(1, "the caller's array survived and was freed once, by the caller");
+}
+
 void wrt_suite_attachment(void)
 {
+    ownership_empty_table();
     table_api();
     measured_stiffness();
     bad_tables();

@@ -732,8 +732,8 @@ static void refuses_bad_mesh_limits(void)
     wrt_check(create_status(&fc, "max_sources", msg) == WR_EINVAL,
               "absurd max_sources -> WR_EINVAL: %s", msg);
     fc = base;
-    fc.x_end = 1e9;
-    fc.max_element = 1e-3;
+    fc.x_end = 9e5;
+    fc.max_element = 1e-4;
     wrt_check(create_status(&fc, "nodes", msg) == WR_ENOMEM, "absurd mesh -> WR_ENOMEM: %s", msg);
     wr_track_config_paper(&tc, WR_PAD_STIFF, 0.544, 1);
     wrt_check(wr_finite_config_periodic(&fc, &tc, 0, 0, abuf, MAXA, &err) == WR_EINVAL,

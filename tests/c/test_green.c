@@ -374,7 +374,7 @@ static void errors(void)
               e.message);
     wr_kernel_config_init(&kc);
     kc.memory = 1e6;
-    wrt_check(!wr_kernel_create(t, &kc, &e) && e.status == WR_ENOMEM,
+    wrt_check(!wr_kernel_create(t, &kc, &e) && e.status == WR_EINVAL && strstr(e.message, "memory"),
               "absurd memory refused before allocating: \"%s\"", e.message);
     wr_kernel_config_init(&kc);
     kc.threads = 0;

@@ -101,10 +101,15 @@ static void forms(void)
         size_t i;
         for (i = 0; i < sizeof nums / sizeof nums[0]; i++) {
             char text[256];
-            snprintf(text, sizeof text, "[cell]\nbay = %s\n", nums[i].text);
+            /* a spring's k takes any positive value (a bay is at most WR_BAY_MAX) */
+            snprintf(text, sizeof text, "[cell]\nbay = 0.6\n[[attachment]]\nkind = \"spring\"\n"
+                     "x = 0\nk = %s\neta = 0.1\n", nums[i].text);
             st = parse(text, &c, &e);
-            wrt_check(st == WR_OK && c.bay == nums[i].want, "number %s reads as %.17g (got %.17g)",
-                      nums[i].text, nums[i].want, st ? -1.0 : c.bay);
+            wrt_check(st == WR_OK && c.attachments[0].param[0] == nums[i].want,
+                      "number %s reads as %.17g (got %.17g)", nums[i].text, nums[i].want,
+                      st ? -1.0 : c.attachments[0].param[0]);
+            if (st == WR_OK)
+                wr_track_config_free(&c);
         }
     }
     /* comments, blanks, CRLF, header and key spacing, escapes and UTF-8 */
@@ -267,7 +272,7 @@ static void refuses_tracks_that_fail_the_checks(void)
     bad("[cell]\nbay = 0.6\n[[attachment]]\nkind = \"spring\"\nx = 0.6\nk = 1e8\neta = 0.1\n",
         "attachments[0].x = 0.6: must lie in the cell", "attachment outside the cell");
     bad(CELL SLEEPER SLEEPER, "attachments coincide", "coinciding attachments");
-    bad("[rail]\nE = 0\n" CELL, "rail.E = 0: must be positive", "zero modulus");
+    bad("[rail]\nE = 0\n" CELL, "rail.E = 0: must be in [1e+09, 1e+13] Pa", "zero modulus");
     bad("[rail]\neta = 0\n" CELL, "rail.eta = 0", "zero rail loss");
     bad(CELL "[[attachment]]\nkind = \"spring\"\nx = 0\nk = -1e8\neta = 0.1\n",
         "attachments[0].k = -1e+08: must be positive", "negative stiffness");
@@ -409,6 +414,8 @@ static void tables(void)
     bad(MEAS("[-5, 0]", "[3e8, 3e8]", "[1, 0]"), "attachments[0].freq[0] = -5 Hz: must be >= 0",
         "negative frequency");
     bad(MEAS("[5]", "[3e8]", "[1]"), "attachments[0].n_points = 1", "one row");
+    /* empty columns: refused, and no double free of the reader's buffer */
+    bad(MEAS("[]", "[]", "[]"), "attachments[0].n_points = 0", "empty columns");
     bad(CELL "[[attachment]]\nkind = \"spring\"\nx = 0\nk = [1e8]\neta = 0.1\n",
         "line 6: attachment[0].k = [...]: expected a number", "array for a scalar parameter");
     bad(CELL "[[attachment]]\nkind = \"spring\"\nx = 0\nk = 1e8\neta = 0.1\nfreq = [1]\n",

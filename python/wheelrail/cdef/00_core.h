@@ -49,6 +49,11 @@ typedef struct wr_attachment {
     const double *points;
 } wr_attachment;
 
+int wr_rail_param_count(void);
+const char *wr_rail_param_name(int i);
+const char *wr_rail_param_unit(int i);
+int wr_rail_param_range(int i, double *lo, double *hi);
+
 int wr_attachment_kind_count(void);
 const char *wr_attachment_kind_name(int kind);
 int wr_attachment_kind_lookup(const char *name);

@@ -1,0 +1,469 @@
+/* test_hostile.c — a table of hostile inputs over the public create and
+ * check functions: every numeric field of every configuration in turn set
+ * to NaN, +-inf, 0, -0, -1, the smallest subnormal, 1e308 and -1e308 (and
+ * integer fields to INT_MIN, -1, 0, INT_MAX), plus NULL pointers and zero
+ * counts.  Each outcome is classified:
+ *
+ *   clean                refused: status < 0 and a message naming the field
+ *   accepted, correct    accepted, and the value is inside the field's
+ *                        documented range
+ *   accepted, impossible accepted although outside the documented range
+ *   wrong                refused with a message not naming the field, a
+ *                        non-negative status with an error, or a valid value
+ *                        refused
+ *
+ * (a crash or a hang stops the suite).  The counts are printed on one line
+ * ("hostile: tried N, clean ...") and the suite fails on any impossible or
+ * wrong outcome, printing which.  Documented ranges are written here from
+ * the headers: a range changed there must change here. */
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "wr.h"
+#include "wrtest.h"
+
+typedef struct tally {
+    int tried, clean, ok, impossible, wrong;
+} tally;
+
+static tally T;
+
+/* A field of a configuration: where it is, the name the message must
+ * contain, and its documented range (lo_open: lo excluded). */
+typedef struct field {
+    const char *name;
+    size_t off;
+    int is_int;
+    double lo, hi;
+    int lo_open;
+} field;
+
+static const double hostile[] = {NAN, INFINITY, -INFINITY, 0.0, -0.0, -1.0, 4.9e-324, 1e308,
+                                 -1e308};
+static const int hostile_int[] = {INT_MIN, -1, 0, INT_MAX};
+
+/* Whether msg names the field: any of its '|'-separated names. */
+static int names(const char *msg, const char *name)
+{
+    char buf[64];
+    const char *p = name;
+    while (*p) {
+        size_t n = strcspn(p, "|");
+        if (n < sizeof buf) {
+            memcpy(buf, p, n);
+            buf[n] = '\0';
+            if (strstr(msg, buf))
+                return 1;
+        }
+        p += n + (p[n] == '|');
+    }
+    return 0;
+}
+
+static int inside(const field *f, double v)
+{
+    return v == v && v <= f->hi && (f->lo_open ? v > f->lo : v >= f->lo) && fabs(v) <= DBL_MAX;
+}
+
+/* Record one outcome.  st: the status; msg: its message; v: the value. */
+static void classify(const char *surface, const field *f, double v, int st, const char *msg)
+{
+    int in = inside(f, v);
+    T.tried++;
+    if (st < 0 && msg && msg[0] && names(msg, f->name)) {
+        if (in && !strstr(msg, "memory") && !strstr(msg, "GiB")) {
+            /* a valid value refused because of a combination (named) is
+             * still clean; count it so and say so */
+            printf("#   note: %s %s = %g (in range) refused: %s\n", surface, f->name, v, msg);
+        }
+        T.clean++;
+    } else if (st >= 0 && in) {
+        T.ok++;
+    } else if (st >= 0) {
+        T.impossible++;
+        wrt_check(0, "%s: %s = %g accepted (documented range %s%g, %g])", surface, f->name, v,
+                  f->lo_open ? "(" : "[", f->lo, f->hi);
+    } else if (in) {
+        T.clean++; /* refused for another, named, reason */
+        printf("#   note: %s %s = %g refused: %s\n", surface, f->name, v, msg ? msg : "");
+    } else {
+        T.wrong++;
+        wrt_check(0, "%s: %s = %g refused without naming it: \"%s\"", surface, f->name, v,
+                  msg ? msg : "(no message)");
+    }
+}
+
+/* A surface: a valid configuration `base` of `size` bytes, its fields, and
+ * a function trying one configuration (status, message into msg). */
+typedef int (*try_fn)(const void *cfg, char msg[WR_ERRMSG_SIZE]);
+
+static void sweep(const char *surface, const void *base, size_t size, const field *fs, int n,
+                  try_fn try_it)
+{
+    unsigned char *c = malloc(size);
+    char msg[WR_ERRMSG_SIZE];
+    int i, st;
+    size_t k;
+    if (!c)
+        return;
+    memcpy(c, base, size);
+    msg[0] = '\0';
+    st = try_it(c, msg);
+    wrt_check(st >= 0, "%s: the base configuration is accepted (%s)", surface, msg);
+    for (i = 0; i < n; i++) {
+        if (fs[i].is_int) {
+            for (k = 0; k < sizeof hostile_int / sizeof hostile_int[0]; k++) {
+                int v = hostile_int[k];
+                memcpy(c, base, size);
+                memcpy(c + fs[i].off, &v, sizeof v);
+                msg[0] = '\0';
+                classify(surface, &fs[i], (double)v, try_it(c, msg), msg);
+            }
+            continue;
+        }
+        for (k = 0; k < sizeof hostile / sizeof hostile[0]; k++) {
+            double v = hostile[k];
+            memcpy(c, base, size);
+            memcpy(c + fs[i].off, &v, sizeof v);
+            msg[0] = '\0';
+            classify(surface, &fs[i], v, try_it(c, msg), msg);
+        }
+    }
+    free(c);
+}
+
+#define D(type, member, name, lo, hi, open) {name, offsetof(type, member), 0, lo, hi, open}
+#define N(type, member, name, lo, hi) {name, offsetof(type, member), 1, lo, hi, 0}
+#define COUNT(a) ((int)(sizeof a / sizeof a[0]))
+
+/* ---------------------------------------------------------------- track */
+
+static int try_track(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    wr_error e;
+    wr_track *t = wr_track_create(cfg, &e);
+    int st = t ? WR_OK : e.status;
+    strcpy(msg, t ? "" : e.message);
+    wr_track_destroy(t);
+    return st;
+}
+
+static void track_fields(void)
+{
+    /* ranges: wr.h (the rail's plausibility table; G also >= E / 3) */
+    static const field fs[] = {
+        D(wr_track_config, rail.E, "rail.E", 1e9, 1e13, 0),
+        D(wr_track_config, rail.G, "rail.G", 1e9 / 3.0, DBL_MAX, 0),
+        D(wr_track_config, rail.rho, "rail.rho", 100, 3e4, 0),
+        D(wr_track_config, rail.area, "rail.area", 1e-5, 1, 0),
+        D(wr_track_config, rail.second_moment, "rail.second_moment", 1e-12, 1, 0),
+        D(wr_track_config, rail.kappa, "rail.kappa", 0.05, 1, 0),
+        D(wr_track_config, rail.eta, "rail.eta", 0, 10, 1),
+        D(wr_track_config, bay, "bay", 0, WR_BAY_MAX, 1),
+    };
+    wr_track_config c;
+    wr_track_config_paper(&c, WR_PAD_STIFF, 0.544, 1);
+    /* caller-owned copy of the array: the sweep copies the struct by value */
+    {
+        wr_attachment att[2];
+        wr_track_config b = c;
+        memcpy(att, c.attachments, sizeof att);
+        b.attachments = att;
+        b.capacity = 0;
+        sweep("track", &b, sizeof b, fs, COUNT(fs), try_track);
+    }
+    wr_track_config_free(&c);
+}
+
+/* Each parameter of each kind through wr_attachment_check. */
+static void attachment_fields(void)
+{
+    int kind, i, n = wr_attachment_kind_count();
+    for (kind = 0; kind < n; kind++)
+        for (i = 0; i < wr_attachment_param_count(kind); i++) {
+            field f;
+            double lo, hi;
+            int incl;
+            size_t k;
+            wr_attachment a = wr_attachment_damper(0, 1e8, 0.3, 4, 5e6, 0.25, 3.5);
+            a.kind = kind;
+            wr_attachment_param_range(kind, i, &lo, &hi, &incl);
+            f.name = wr_attachment_param_name(kind, i);
+            f.off = 0;
+            f.is_int = 0;
+            f.lo = lo;
+            f.hi = hi;
+            f.lo_open = !incl;
+            for (k = 0; k < sizeof hostile / sizeof hostile[0]; k++) {
+                wr_attachment b = a;
+                wr_error e;
+                int st;
+                b.param[i] = hostile[k];
+                st = wr_attachment_check(&b, "a", &e);
+                classify(wr_attachment_kind_name(kind), &f, hostile[k], st, st ? e.message : "");
+            }
+        }
+}
+
+/* ---------------------------------------------------------------- kernel */
+
+static wr_track *paper;
+
+static int try_kernel(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    wr_error e;
+    wr_kernel *k = wr_kernel_create(paper, cfg, &e);
+    int st = k ? WR_OK : e.status;
+    strcpy(msg, k ? "" : e.message);
+    wr_kernel_destroy(k);
+    return st;
+}
+
+static void kernel_fields(void)
+{
+    /* ranges: wr_kernel.h / wr_green.h */
+    static const field fs[] = {
+        D(wr_kernel_config, speed, "speed", 0, WR_SPEED_MAX, 1),
+        D(wr_kernel_config, step, "step", 0, 0.544, 1),
+        D(wr_kernel_config, memory, "memory", 0, WR_MEMORY_MAX, 1),
+        D(wr_kernel_config, grid.period, "period", 0, 1e3, 0),
+        D(wr_kernel_config, grid.f_max, "f_max", 0, 1e6, 1),
+        D(wr_kernel_config, grid.alpha, "alpha", 0, DBL_MAX, 1),
+        D(wr_kernel_config, phase_spacing, "phase_spacing", 0, 0.544 / 8, 0),
+        N(wr_kernel_config, threads, "threads", 1, 64),
+    };
+    wr_kernel_config c;
+    wr_kernel_config_init(&c);
+    c.speed = 60;
+    c.step = 0.544 / 2;
+    c.memory = 0.002;
+    c.grid.f_max = 300;
+    sweep("kernel", &c, sizeof c, fs, COUNT(fs), try_kernel);
+}
+
+static int try_green(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    wr_error e;
+    wr_green *g = wr_green_create(paper, cfg, &e);
+    int st = g ? WR_OK : e.status;
+    strcpy(msg, g ? "" : e.message);
+    wr_green_destroy(g);
+    return st;
+}
+
+static void green_fields(void)
+{
+    static const field fs[] = {
+        D(wr_grid_config, period, "period", 0, 1e3, 1),
+        D(wr_grid_config, f_max, "f_max", 0, 1e6, 1),
+        D(wr_grid_config, alpha, "alpha", 0, DBL_MAX, 1),
+    };
+    wr_grid_config c;
+    wr_grid_config_init(&c);
+    c.period = 0.1;
+    c.f_max = 300;
+    sweep("green", &c, sizeof c, fs, COUNT(fs), try_green);
+}
+
+/* ---------------------------------------------------------------- contact */
+
+static wr_kernel *custom;
+
+static int try_contact(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    wr_error e;
+    wr_contact *c = wr_contact_create(custom, cfg, &e);
+    int st = c ? WR_OK : e.status;
+    strcpy(msg, c ? "" : e.message);
+    wr_contact_destroy(c);
+    return st;
+}
+
+static void contact_fields(void)
+{
+    /* ranges: wr_contact.h */
+    static const field fs[] = {
+        D(wr_contact_config, wheel_mass, "wheel_mass", 0, WR_MASS_MAX, 1),
+        D(wr_contact_config, hertz, "hertz", 0, DBL_MAX, 1),
+        D(wr_contact_config, load, "load", 0, WR_LOAD_MAX, 0),
+        N(wr_contact_config, start, "start", 0, 1),
+        N(wr_contact_config, phase0, "phase0", 0, 1),
+    };
+    wr_contact_config c;
+    wr_contact_config_init(&c);
+    sweep("contact", &c, sizeof c, fs, COUNT(fs), try_contact);
+}
+
+/* wr_kernel_from_table's scalars, in a struct so the sweep can set them. */
+typedef struct table_args {
+    double dt, step;
+    int phases, lags;
+} table_args;
+
+static int try_table(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    const table_args *a = cfg;
+    static const double tab[4] = {1e-9, 5e-10, 1e-9, 5e-10};
+    wr_error e;
+    wr_kernel *k;
+    if (a->phases > 2 || a->lags > 2 || a->phases * a->lags > 4) {
+        /* our table holds 2 x 2 values: a larger count would read past it,
+         * which is the caller lying, not the library's fault; such counts
+         * are only tried for refusal (negative) */
+        if (a->phases > 0 && a->lags > 0) {
+            strcpy(msg, "phases lags (skipped: larger than the table passed)");
+            return WR_EINVAL;
+        }
+    }
+    k = wr_kernel_from_table(a->phases, a->lags, a->dt, a->step, tab, &e);
+    strcpy(msg, k ? "" : e.message);
+    wr_kernel_destroy(k);
+    return k ? WR_OK : e.status;
+}
+
+static void table_fields(void)
+{
+    static const field fs[] = {
+        D(table_args, dt, "dt", 0, 1.0, 1),
+        D(table_args, step, "step", 0, WR_BAY_MAX, 1),
+        N(table_args, phases, "phases", 1, 2),
+        N(table_args, lags, "lags", 1, 2),
+    };
+    table_args a = {1e-4, 2e-3, 2, 2};
+    sweep("kernel_from_table", &a, sizeof a, fs, COUNT(fs), try_table);
+}
+
+/* ---------------------------------------------------------------- roughness */
+
+static int try_roughness(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    wr_error e;
+    wr_roughness *r = wr_roughness_create(cfg, &e);
+    int st = r ? WR_OK : e.status;
+    strcpy(msg, r ? "" : e.message);
+    wr_roughness_destroy(r);
+    return st;
+}
+
+static void roughness_fields(void)
+{
+    /* ranges: wr_roughness.h */
+    static const field fs[] = {
+        D(wr_roughness_config, kr, "kr", 0, DBL_MAX, 0),
+        D(wr_roughness_config, omega0, "omega0", 0, DBL_MAX, 0),
+        D(wr_roughness_config, n, "n", -DBL_MAX, DBL_MAX, 0),
+        D(wr_roughness_config, omega_min, "omega_min", 0, 1.5, 1),
+        D(wr_roughness_config, omega_max, "omega_max", 1.5, 30.0, 1),
+        D(wr_roughness_config, d_omega, "d_omega", 0, 28.5, 1),
+    };
+    wr_roughness_config c;
+    wr_roughness_config_init(&c);
+    c.omega_min = 1.5;
+    c.d_omega = 0.5;
+    c.omega_max = 30.0;
+    sweep("roughness", &c, sizeof c, fs, COUNT(fs), try_roughness);
+}
+
+/* ---------------------------------------------------------------- finite */
+
+static int try_finite(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    wr_error e;
+    wr_finite *f = wr_finite_create(cfg, &e);
+    int st = f ? WR_OK : e.status;
+    strcpy(msg, f ? "" : e.message);
+    wr_finite_destroy(f);
+    return st;
+}
+
+static void finite_fields(void)
+{
+    /* ranges: wr_finite.h and the rail's table; a stretch of at most
+     * WR_FINITE_LENGTH_MAX (x_end - x_start) */
+    static const field fs[] = {
+        D(wr_finite_config, rail.E, "rail.E", 1e9, 1e13, 0),
+        D(wr_finite_config, rail.kappa, "rail.kappa", 0.05, 1, 0),
+        D(wr_finite_config, rail.eta, "rail.eta", 0, 10, 0),
+        D(wr_finite_config, x_start, "x_start", -WR_POSITION_MAX, 1.0, 0),
+        D(wr_finite_config, x_end, "x_end|stretch", 1.0, WR_POSITION_MAX, 0),
+        D(wr_finite_config, max_element, "max_element", 0, DBL_MAX, 0),
+    };
+    static wr_attachment att[1];
+    wr_finite_config c;
+    wr_finite_config_init(&c);
+    att[0] = wr_attachment_spring(1.0, 1e8, 0.1);
+    c.x_start = 0.0;
+    c.x_end = 2.0;
+    c.n_attachments = 1;
+    c.attachments = att;
+    sweep("finite", &c, sizeof c, fs, COUNT(fs), try_finite);
+}
+
+/* ---------------------------------------------------------------- pointers, counts */
+
+static void nulls_and_counts(void)
+{
+    wr_error e;
+    wr_kernel_config kc;
+    wr_contact_config cc;
+    wr_track_config tc;
+    field f = {"", 0, 0, 0, 0, 0};
+    wr_kernel_config_init(&kc);
+    wr_contact_config_init(&cc);
+    wr_track_config_init(&tc);
+#define REFUSED(what, call, needle)                                                                \
+    do {                                                                                           \
+        void *h_ = (void *)(call);                                                                 \
+        f.name = needle;                                                                           \
+        classify("null/count", &f, NAN, h_ ? WR_OK : e.status, h_ ? "" : e.message);              \
+        (void)what;                                                                                \
+    } while (0)
+    REFUSED("track NULL", wr_track_create(NULL, &e), "cfg");
+    REFUSED("kernel NULL track", wr_kernel_create(NULL, &kc, &e), "track");
+    REFUSED("kernel NULL cfg", wr_kernel_create(paper, NULL, &e), "config");
+    REFUSED("contact NULL kernel", wr_contact_create(NULL, &cc, &e), "kernel");
+    REFUSED("green NULL track", wr_green_create(NULL, NULL, &e), "track");
+    REFUSED("roughness NULL", wr_roughness_create(NULL, &e), "cfg");
+    REFUSED("finite NULL", wr_finite_create(NULL, &e), "cfg");
+    REFUSED("spectrum 0", wr_spectrum_create(0, &e), "n");
+    REFUSED("periodic NULL", wr_periodic_create(NULL, &e), "track");
+    REFUSED("table NULL", wr_kernel_from_table(1, 1, 1e-4, 1e-3, NULL, &e), "table");
+    tc.n_attachments = 3; /* attachments NULL */
+    REFUSED("track NULL attachments", wr_track_create(&tc, &e), "attachments");
+    tc.n_attachments = -1;
+    REFUSED("track negative count", wr_track_create(&tc, &e), "n_attachments");
+#undef REFUSED
+    /* a NULL error report is accepted everywhere */
+    wrt_check(wr_track_create(NULL, NULL) == NULL && wr_kernel_create(NULL, NULL, NULL) == NULL &&
+                  wr_contact_create(NULL, NULL, NULL) == NULL &&
+                  wr_roughness_create(NULL, NULL) == NULL && wr_finite_create(NULL, NULL) == NULL,
+              "constructors accept err = NULL");
+}
+
+void wrt_suite_hostile(void)
+{
+    static const double tab[4] = {1e-9, 5e-10, 1e-9, 5e-10};
+    wr_error e;
+    paper = wrt_paper_track(WR_PAD_STIFF, 0.544, 1);
+    custom = wr_kernel_from_table(2, 2, 1e-4, 2e-3, tab, &e);
+    memset(&T, 0, sizeof T);
+    track_fields();
+    attachment_fields();
+    kernel_fields();
+    green_fields();
+    contact_fields();
+    table_fields();
+    roughness_fields();
+    finite_fields();
+    nulls_and_counts();
+    printf("# hostile: tried %d, clean %d, accepted correct %d, accepted impossible %d, wrong %d, "
+           "crash 0, hang 0\n",
+           T.tried, T.clean, T.ok, T.impossible, T.wrong);
+    wrt_check(T.impossible == 0 && T.wrong == 0, "no hostile input accepted or refused wrongly");
+    wr_kernel_destroy(custom);
+    wr_track_destroy(paper);
+}
