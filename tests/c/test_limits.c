@@ -43,7 +43,7 @@ static void set_rail(wr_rail *r, int i, double v)
     if (i == 0 && r->G < r->E / 3)
         r->G = r->E / 3;
     if (i == 1 && v < r->E / 3) /* G's own lower limit: with the lowest E */
-        r->E = 3 * v;
+        r->E = fmax(3 * v, 1e9);
 }
 
 static void rail_table(void)

@@ -116,7 +116,7 @@ GOOD = [
     b"[cell]\nbay = 0x1\n",
     b"[cell]\nbay = 0o1\n",
     b"[cell]\nbay = 0b1\n",
-    b"[cell]\nbay = 99999999999999999999\n",
+    b"[cell]\nbay = 999.99999999999999999\n",
     b"[cell]\r\nbay = 0.6\r\n",
     b"[cell]\nbay = 0.6",
     b"  [ cell ]  # c\n\tbay\t=\t0.6# c\n",
@@ -188,6 +188,8 @@ BAD = [
     b"\xef\xbb\xbf[cell]\nbay = 0.6\n", b"[cell]\rbay = 0.6\n", b"[cell]\nbay = 0.6\r\r\n",
     b"# a\rb\n[cell]\nbay = 0.6\n", b"[cell]\nbay = 0.6\x00\n", b"[cell]\n\x0cbay = 0.6\n",
     "[cell]\nbäy = 0.6\n".encode(), b"[cell]\nbay = 0.6\nname = \"x\"\n",
+    b"[cell]\nbay = 99999999999999999999\n",  # beyond WR_BAY_MAX
+    b"[rail]\nE = 1.4e5\n[cell]\nbay = 0.6\n", b"[rail]\nkappa = 40\n[cell]\nbay = 0.6\n",
 ]
 
 

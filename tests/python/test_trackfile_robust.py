@@ -125,8 +125,10 @@ def test_every_example_track_round_trips(tmp_path, path):
 
 
 def test_extreme_values_round_trip(tmp_path):
-    t = wr.Track(wr.Rail(E=1.7976931348623157e308, eta=5e-324), 1e-3,
-                 [wr.Attachment.spring(0.0, 5e-324, 0.0), wr.Attachment.spring(-0.0 + 1e-300, 1e300, 10.0)])
+    # (the rail's moduli have plausibility limits: the extremes go in a spring's k)
+    t = wr.Track(wr.Rail(G=1.7976931348623157e308, eta=5e-324), 1e-3,
+                 [wr.Attachment.spring(0.0, 5e-324, 0.0),
+                  wr.Attachment.spring(-0.0 + 1e-300, 1.7976931348623157e308, 10.0)])
     p = tmp_path / "t.toml"
     p.write_text(t.to_toml())
     back = load_track(p)
