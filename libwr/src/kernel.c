@@ -279,6 +279,10 @@ static int check_config(const wr_track *t, const wr_kernel_config *cfg, wr_error
     if (!cfg)
         return wr__err(err, WR_EINVAL, "kernel config is NULL");
     bay = t->cfg.bay;
+    if (t->cfg.n_attachments == 0)
+        return wr__err(err, WR_EINVAL,
+                       "the track has no support (no attachments): a free rail's static "
+                       "receptance is infinite, so a moving wheel has no equilibrium on it");
     if (!wr__finite(cfg->speed) || cfg->speed <= 0 || cfg->speed > WR_SPEED_MAX)
         return wr__err(err, WR_EINVAL, "speed = %g m/s: must be in (0, %g] m/s (WR_SPEED_MAX)",
                        cfg->speed, WR_SPEED_MAX);

@@ -177,8 +177,71 @@ static void long_cell_unknown(void)
     wr_track_destroy(t);
 }
 
+/* The publication's track on a 2 m cell: the twin's propagating waves are
+ * within rounding of |lambda| = 1 there at the 1e-9 residual loss (the
+ * critical speed used to fail); the minimum sits on the zone edge, the
+ * standing wave kappa = pi / bay, so v_cr = 2 f bay, and that band edge lies
+ * below the pinned-pinned bending mode of one span (the other edge of the
+ * gap, EB (pi/bay)^2 sqrt(EI/m) / 2 pi = 109 Hz; Timoshenko a little lower),
+ * whose supports do not move.  Neighbouring bays give neighbouring values.
+ * Tolerance: kappa has a square-root edge, so the frequency refined to 1e-9
+ * puts kappa (and v) within ~sqrt(1e-9) = 3e-5 of the edge: 1e-4. */
+static void long_cell_paper(void)
+{
+    double v[3], f[3], bays[3] = {1.95, 2.0, 2.05}, EI, m, f_pp;
+    wr_error e;
+    int i, st[3];
+    for (i = 0; i < 3; i++) {
+        wr_track *t = wrt_paper_track(WR_PAD_STIFF, bays[i], 0);
+        st[i] = wr_track_critical_speed(t, &v[i], &f[i], &e);
+        wrt_check(st[i] == WR_OK, "bay %g m: critical speed %.2f m/s at %.2f Hz (%s)", bays[i],
+                  v[i], f[i], st[i] ? e.message : "ok");
+        wr_track_destroy(t);
+    }
+    if (st[0] || st[1] || st[2])
+        return;
+    {
+        wr_track_config c;
+        wr_track_config_init(&c);
+        EI = c.rail.E * c.rail.second_moment;
+        m = c.rail.rho * c.rail.area;
+    }
+    f_pp = (WRT_PI / 2.0) * (WRT_PI / 2.0) * sqrt(EI / m) / WRT_TWO_PI;
+    wrt_check(fabs(v[1] / (2 * f[1] * 2.0) - 1) < 1e-4 && f[1] < f_pp,
+              "bay 2 m: v_cr = 2 f bay (zone edge, %.1e) at %.2f Hz < pinned-pinned %.1f Hz",
+              v[1] / (4 * f[1]) - 1, f[1], f_pp);
+    wrt_check(v[0] < v[1] && v[1] < v[2] && v[2] / v[0] < 1.05,
+              "v_cr grows smoothly with the bay: %.2f, %.2f, %.2f m/s", v[0], v[1], v[2]);
+}
+
+/* A free rail: the bending branch's phase velocity sqrt(w) (EI/m)^(1/4)
+ * falls to 0 with frequency, so v_cr = 0 (it used to return the 41.8 m/s of
+ * the scan's 1 Hz edge); its kernel is refused, saying why. */
+static void free_rail(void)
+{
+    wr_track_config c;
+    wr_track *t;
+    wr_kernel_config kc;
+    wr_error e;
+    double v = -1, f = -1, c1;
+    int st;
+    wr_track_config_init(&c);
+    t = wr_track_create(&c, &e);
+    st = wr_track_critical_speed(t, &v, &f, &e);
+    c1 = sqrt(WRT_TWO_PI) * pow(c.rail.E * c.rail.second_moment / (c.rail.rho * c.rail.area), 0.25);
+    wrt_check(st == WR_OK && v == 0 && f == 0,
+              "free rail: v_cr = %g m/s at %g Hz (the EB phase speed at 1 Hz is %.1f m/s)", v, f,
+              c1);
+    wr_kernel_config_init(&kc);
+    wrt_check(!wr_kernel_create(t, &kc, &e) && wrt_has(&e, "no support"),
+              "free rail: kernel refused: \"%s\"", e.message);
+    wr_track_destroy(t);
+}
+
 void wrt_suite_critical(void)
 {
+    long_cell_paper();
+    free_rail();
     winkler_limits();
     run_flags();
     long_cell_unknown();
