@@ -47,11 +47,21 @@ extern "C" {
 
 /** The critical speed v_cr (m/s) of `track` and the frequency (Hz) at
  *  which the minimum phase velocity is reached (may be NULL).  Scans
- *  1 Hz - 10 kHz (log grid, 1200 points) and refines the minimum by golden
- *  section to 1e-9 relative in frequency.  Cost: ~1300 Bloch set-ups
- *  (milliseconds).  Thread-safe (the track is read only).
+ *  1 Hz - 10 kHz (log grid, 1200 points; a minimum at 1 Hz is followed
+ *  down to 1 mHz) and refines the minimum by golden section to 1e-9
+ *  relative in frequency (at a zone-edge minimum, where kappa has a
+ *  square-root edge, v_cr is then within ~3e-5 of the edge value).  The
+ *  loss-free twin has a residual rail loss 1e-9; at a frequency where that
+ *  is too small to split the waves (cells of a few metres) 1e-7, then 1e-5,
+ *  is used.  A free rail (no attachments) gives v_cr = 0 at f = 0: its
+ *  bending phase velocity sqrt(w) (EI/m)^(1/4) falls to 0 with frequency,
+ *  so every speed exceeds it (and wr_kernel_create refuses such a track).
+ *  Cost: ~1300 Bloch set-ups (milliseconds).  Thread-safe (the track is
+ *  read only).
  *  @return WR_OK, WR_EINVAL (NULL track or v_cr), WR_ENOMEM, or
- *  WR_ESINGULAR if no wave propagates below 10 kHz. */
+ *  WR_ESINGULAR if no wave propagates below 10 kHz, if the phase velocity
+ *  still falls at 1 mHz (supports too soft), or if the periodic solver
+ *  fails (its message is passed on). */
 WR_API int wr_track_critical_speed(const wr_track *track, double *v_cr, double *f_hz,
                                    wr_error *err);
 
