@@ -118,8 +118,9 @@ typedef struct wr_decay_config {
     int k_first, k_last; /* band numbers (wr_spectra.h), default 20..37 = 100..5000 Hz */
     int lines_per_band;  /* frequency lines per band, 1..4096, default 64 */
     int quantity;        /* a wr_decay_quantity, default WR_DECAY_ACCELERANCE */
-    double x_accel;      /* accelerometer position, m (any real); NaN: the default above */
-    double spacing;      /* grid unit, m; 0 (default): the track's bay */
+    double x_accel;      /* accelerometer position, m, within +-WR_POSITION_MAX / 2; NaN:
+                            the default above */
+    double spacing;      /* grid unit, m, at most WR_BAY_MAX; 0 (default): the track's bay */
 } wr_decay_config;
 
 /** Defaults: bands 100 Hz (k = 20) to 5000 Hz (k = 37, EN 15461 6.6 asks

@@ -186,13 +186,16 @@ static int check_config(const wr_decay_config *cfg, wr_error *err)
         return wr__err(err, WR_EINVAL,
                        "quantity = %d: expected accelerance (0), mobility (1) or receptance (2)",
                        cfg->quantity);
-    if (isinf(cfg->x_accel))
-        return wr__err(err, WR_EINVAL, "x_accel = %g m: must be finite (NaN for the default)",
-                       cfg->x_accel);
-    if (!wr__finite(cfg->spacing) || cfg->spacing < 0)
+    /* the grid reaches ~66 spacings from x_accel: with these limits every
+     * position stays within the periodic solver's WR_POSITION_MAX */
+    if (isinf(cfg->x_accel) || fabs(cfg->x_accel) > 0.5 * WR_POSITION_MAX)
         return wr__err(err, WR_EINVAL,
-                       "spacing = %g m: must be positive and finite (0 for the track's bay)",
-                       cfg->spacing);
+                       "x_accel = %g m: must be finite and within +-%g m (NaN for the default)",
+                       cfg->x_accel, 0.5 * WR_POSITION_MAX);
+    if (!wr__finite(cfg->spacing) || cfg->spacing < 0 || cfg->spacing > WR_BAY_MAX)
+        return wr__err(err, WR_EINVAL,
+                       "spacing = %g m: must be in [0, %g] m (WR_BAY_MAX; 0 for the track's bay)",
+                       cfg->spacing, WR_BAY_MAX);
     return WR_OK;
 }
 
