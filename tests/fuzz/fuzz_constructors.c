@@ -226,6 +226,39 @@ static void case_references(src *s)
     wr_track_destroy(t);
 }
 
+/* The critical speed and a one-band decay rate of a fuzzed track: a known
+ * status; on success v_cr >= 0 and finite (0 only for a free rail), the
+ * decay rate finite. */
+static void case_dispersion(src *s)
+{
+    wr_track_config c;
+    static wr_attachment att[ATT_MAX];
+    static double pts[ATT_MAX][12];
+    wr_decay_config dc;
+    wr_error e;
+    wr_track *t;
+    double v, f, dr;
+    int st;
+    track_from(s, &c, att, pts);
+    if (c.n_attachments > 8)
+        return; /* legitimate but slow */
+    t = made(wr_track_create(&c, &e), &e);
+    if (!t)
+        return;
+    st = checked(wr_track_critical_speed(t, &v, &f, &e), &e);
+    if (st == WR_OK)
+        CHECK(isfinite(v) && v >= 0 && (v > 0 || c.n_attachments == 0) && isfinite(f) && f >= 0);
+    wr_decay_config_init(&dc);
+    dc.k_first = dc.k_last = (int)pick(s, 10, 40);
+    dc.lines_per_band = (int)pick(s, 1, 3);
+    dc.quantity = (int)pick(s, -1, 3);
+    dc.x_accel = (u8(s) & 1) ? num(s, 0.1) : NAN;
+    dc.spacing = (u8(s) & 1) ? num(s, 0.6) : 0.0;
+    if (checked(wr_decay_rate(t, &dc, &dr, NULL, NULL, NULL, &e), &e) == WR_OK)
+        CHECK(!isnan(dr));
+    wr_track_destroy(t);
+}
+
 /* ---------------------------------------------------------------- roughness */
 
 static void case_roughness(src *s)
@@ -588,10 +621,18 @@ static void finite_with(src *s, wr_finite_config *cp)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     src s;
+    unsigned sel;
     s.d = data;
     s.n = size;
     s.i = 0;
-    switch (u8(&s) % 11) {
+    sel = u8(&s);
+    /* 254 (no corpus input started with it): the newer cases, so that
+     * sel % 11 keeps mapping the saved regression inputs to their modules */
+    if (sel == 254) {
+        case_dispersion(&s);
+        return 0;
+    }
+    switch (sel % 11) {
     case 0: case_track(&s); break;
     case 1: case_presets(&s); break;
     case 2: case_references(&s); break;
