@@ -144,21 +144,25 @@ static void sweep(const char *surface, const void *base, size_t size, const fiel
     free(c);
 }
 
+/* A try function: create with `call` (err &e_), destroy, report. */
+#define TRY_CREATE(fn, type, call, destroy)                                                        \
+    static int fn(const void *cfg, char msg[WR_ERRMSG_SIZE])                                       \
+    {                                                                                              \
+        wr_error e_;                                                                               \
+        type *h_ = call;                                                                           \
+        int st_ = h_ ? WR_OK : e_.status;                                                          \
+        strcpy(msg, h_ ? "" : e_.message);                                                         \
+        destroy(h_);                                                                               \
+        return st_;                                                                                \
+    }
+
 #define D(type, member, name, lo, hi, open) {name, offsetof(type, member), 0, lo, hi, open, 0, 0}
 #define N(type, member, name, lo, hi) {name, offsetof(type, member), 1, lo, hi, 0, 0, 0}
 #define COUNT(a) ((int)(sizeof a / sizeof a[0]))
 
 /* ---------------------------------------------------------------- track */
 
-static int try_track(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_track *t = wr_track_create(cfg, &e);
-    int st = t ? WR_OK : e.status;
-    strcpy(msg, t ? "" : e.message);
-    wr_track_destroy(t);
-    return st;
-}
+TRY_CREATE(try_track, wr_track, wr_track_create(cfg, &e_), wr_track_destroy)
 
 static void track_fields(void)
 {
@@ -221,15 +225,7 @@ static void attachment_fields(void)
 
 static wr_track *paper;
 
-static int try_kernel(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_kernel *k = wr_kernel_create(paper, cfg, &e);
-    int st = k ? WR_OK : e.status;
-    strcpy(msg, k ? "" : e.message);
-    wr_kernel_destroy(k);
-    return st;
-}
+TRY_CREATE(try_kernel, wr_kernel, wr_kernel_create(paper, cfg, &e_), wr_kernel_destroy)
 
 static void kernel_fields(void)
 {
@@ -253,15 +249,7 @@ static void kernel_fields(void)
     sweep("kernel", &c, sizeof c, fs, COUNT(fs), try_kernel);
 }
 
-static int try_green(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_green *g = wr_green_create(paper, cfg, &e);
-    int st = g ? WR_OK : e.status;
-    strcpy(msg, g ? "" : e.message);
-    wr_green_destroy(g);
-    return st;
-}
+TRY_CREATE(try_green, wr_green, wr_green_create(paper, cfg, &e_), wr_green_destroy)
 
 static void green_fields(void)
 {
@@ -281,15 +269,7 @@ static void green_fields(void)
 
 static wr_kernel *custom;
 
-static int try_contact(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_contact *c = wr_contact_create(custom, cfg, &e);
-    int st = c ? WR_OK : e.status;
-    strcpy(msg, c ? "" : e.message);
-    wr_contact_destroy(c);
-    return st;
-}
+TRY_CREATE(try_contact, wr_contact, wr_contact_create(custom, cfg, &e_), wr_contact_destroy)
 
 static void contact_fields(void)
 {
@@ -347,15 +327,7 @@ static void table_fields(void)
 
 /* ---------------------------------------------------------------- roughness */
 
-static int try_roughness(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_roughness *r = wr_roughness_create(cfg, &e);
-    int st = r ? WR_OK : e.status;
-    strcpy(msg, r ? "" : e.message);
-    wr_roughness_destroy(r);
-    return st;
-}
+TRY_CREATE(try_roughness, wr_roughness, wr_roughness_create(cfg, &e_), wr_roughness_destroy)
 
 static void roughness_fields(void)
 {
@@ -378,15 +350,7 @@ static void roughness_fields(void)
 
 /* ---------------------------------------------------------------- finite */
 
-static int try_finite(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_finite *f = wr_finite_create(cfg, &e);
-    int st = f ? WR_OK : e.status;
-    strcpy(msg, f ? "" : e.message);
-    wr_finite_destroy(f);
-    return st;
-}
+TRY_CREATE(try_finite, wr_finite, wr_finite_create(cfg, &e_), wr_finite_destroy)
 
 static void finite_fields(void)
 {
@@ -450,15 +414,7 @@ static void decay_fields(void)
 
 static wr_roughness *rough;
 
-static int try_profile(const void *cfg, char msg[WR_ERRMSG_SIZE])
-{
-    wr_error e;
-    wr_profile *p = wr_profile_create(rough, cfg, &e);
-    int st = p ? WR_OK : e.status;
-    strcpy(msg, p ? "" : e.message);
-    wr_profile_destroy(p);
-    return st;
-}
+TRY_CREATE(try_profile, wr_profile, wr_profile_create(rough, cfg, &e_), wr_profile_destroy)
 
 static void profile_fields(void)
 {
