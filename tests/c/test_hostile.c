@@ -73,10 +73,16 @@ static int inside(const field *f, double v)
     return v <= f->hi && (f->lo_open ? v > f->lo : v >= f->lo) && fabs(v) <= DBL_MAX;
 }
 
+/* A try function's answer for a value it cannot pass honestly (larger than
+ * the caller's own array): not counted. */
+#define SKIPPED 1000
+
 /* Record one outcome.  st: the status; msg: its message; v: the value. */
 static void classify(const char *surface, const field *f, double v, int st, const char *msg)
 {
     int in = inside(f, v);
+    if (st == SKIPPED)
+        return;
     T.tried++;
     if (st < 0 && msg && msg[0] && names(msg, f->name)) {
         if (in && !strstr(msg, "memory") && !strstr(msg, "GiB")) {
@@ -298,14 +304,12 @@ static int try_table(const void *cfg, char msg[WR_ERRMSG_SIZE])
     static const double tab[4] = {1e-9, 5e-10, 1e-9, 5e-10};
     wr_error e;
     wr_kernel *k;
-    if (a->phases > 2 || a->lags > 2 || a->phases * a->lags > 4) {
+    if (a->phases > 2 || a->lags > 2) {
         /* our table holds 2 x 2 values: a larger count would read past it,
          * which is the caller lying, not the library's fault; such counts
          * are only tried for refusal (negative) */
-        if (a->phases > 0 && a->lags > 0) {
-            strcpy(msg, "phases lags (skipped: larger than the table passed)");
-            return WR_EINVAL;
-        }
+        if (a->phases > 0 && a->lags > 0)
+            return SKIPPED;
     }
     k = wr_kernel_from_table(a->phases, a->lags, a->dt, a->step, tab, &e);
     strcpy(msg, k ? "" : e.message);
@@ -383,10 +387,8 @@ static int try_decay(const void *cfg, char msg[WR_ERRMSG_SIZE])
     double dr[64];
     const wr_decay_config *c = cfg;
     int st;
-    if (c->k_last - c->k_first >= 64 && c->k_last > c->k_first) {
-        strcpy(msg, "k_first k_last (skipped: more bands than the output holds)");
-        return WR_EINVAL; /* dr holds 64 bands: the caller's array, not the library */
-    }
+    if ((long)c->k_last - (long)c->k_first >= 64)
+        return SKIPPED; /* dr holds 64 bands: the caller's array, not the library */
     st = wr_decay_rate(paper, cfg, dr, NULL, NULL, NULL, &e);
     strcpy(msg, st ? e.message : "");
     return st;

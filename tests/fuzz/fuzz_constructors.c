@@ -460,14 +460,18 @@ static void case_kernel(src *s)
     T = k.grid.period > 0 ? k.grid.period : wr_kernel_auto_period(k.memory);
     N = ceil(k.grid.f_max * T);
     cost = N * P + P * (M + 2 * P);
-    bytes = 8.0 * P * (M + 2 * P + 1);
+    /* absurd: a table over 4 GiB (the kernel refuses above 2 GiB, before
+     * allocating).  Not the work arrays: with many phases most rows are
+     * interpolated, so P (M + 2 P) overstates them (a 0.6 m/s run with
+     * 65535 phases per bay is legitimate, and slow) */
+    bytes = 8.0 * P * (M + 1);
     if (plain && !(cost <= 200 && P <= 8 && M <= 100 && k.threads <= 2) &&
-        !(bytes > 64e9 || N > 1e8)) {
+        !(bytes > 4294967296.0 || N > 1e8)) {
         wr_track_destroy(t);
         return; /* legitimate but slow, or large but not absurd */
     }
     K = made(wr_kernel_create(t, &k, &e), &e);
-    if (plain && (bytes > 64e9 || N > 1e8))
+    if (plain && (bytes > 4294967296.0 || N > 1e8))
         CHECK(K == NULL); /* absurd: refused before allocating */
     if (K) {
         int ph, lags;
