@@ -440,6 +440,50 @@ static void profile_fields(void)
     wr_roughness_destroy(rough);
 }
 
+/* ---------------------------------------------------------------- kernel set */
+
+/* Two wheels 0.544 m apart on the cheap kernel of kernel_fields, and the
+ * second wheel's offset (in the struct, so the sweep can set it). */
+typedef struct set_args {
+    wr_kernel_set_config set;
+    double offset;
+} set_args;
+
+static int try_set(const void *cfg, char msg[WR_ERRMSG_SIZE])
+{
+    const set_args *a = cfg;
+    wr_kernel_config kc;
+    wr_error e;
+    wr_kernel_set *s;
+    double off[2];
+    wr_kernel_config_init(&kc);
+    kc.speed = 60;
+    kc.step = 0.544 / 2;
+    kc.memory = 0.002;
+    kc.grid.f_max = 300;
+    off[0] = 0.0;
+    off[1] = a->offset;
+    s = wr_kernel_set_create(paper, &kc, 2, off, &a->set, &e);
+    strcpy(msg, s ? "" : e.message);
+    wr_kernel_set_destroy(s);
+    return s ? WR_OK : e.status;
+}
+
+static void set_fields(void)
+{
+    /* ranges: wr_train.h (offsets distinct multiples of the step 0.272 m:
+     * in range here only the documented value itself, 0.544) */
+    static const field fs[] = {
+        D(set_args, set.tolerance, "tolerance", 0, 1e-2, 0),
+        N(set_args, set.causal, "causal", 0, 1),
+        D(set_args, offset, "offset", 0.544, 0.544, 0),
+    };
+    set_args a;
+    wr_kernel_set_config_init(&a.set);
+    a.offset = 0.544;
+    sweep("kernel_set", &a, sizeof a, fs, COUNT(fs), try_set);
+}
+
 /* ---------------------------------------------------------------- pointers, counts */
 
 static void nulls_and_counts(void)
@@ -498,6 +542,7 @@ void wrt_suite_hostile(void)
     finite_fields();
     decay_fields();
     profile_fields();
+    set_fields();
     nulls_and_counts();
     printf("# hostile: tried %d, clean %d, accepted correct %d, accepted impossible %d (+%d known, "
            "another module's), wrong %d, crash 0, hang 0\n",
