@@ -188,16 +188,16 @@ static void kernel_and_green(void)
     wrt_check(!k && e.status == WR_ENOMEM && wrt_has(&e, "work arrays"),
               "kernel: 20000 phases with a tiny memory refused before allocating (%s)", e.message);
     wr_kernel_config_init(&kc);
-    kc.memory = 1000.0;
-    kc.grid.period = 1000.0;
-    kc.grid.f_max = 1000.0;
+    kc.memory = WR_MEMORY_MAX; /* 10 s at dt = 0.2 us (10 km/s): 272 x 5e7 */
+    kc.speed = WR_SPEED_MAX;
     k = wr_kernel_create(t, &kc, &e);
-    wrt_check(!k && e.status == WR_ENOMEM && wrt_has(&e, "memory = 1000"),
-              "kernel: a 272 x 3e7 table refused before allocating (%s)", e.message);
-    kc.grid.period = 0.0;
+    wrt_check(!k && e.status == WR_ENOMEM && wrt_has(&e, "memory = 10"),
+              "kernel: a 272 x 5e7 table refused before allocating (%s)", e.message);
+    kc.speed = 60.0;
     kc.memory = 1e7;
     k = wr_kernel_create(t, &kc, &e);
-    wrt_check(!k && e.status == WR_ENOMEM, "kernel: memory 1e7 s refused (%s)", e.message);
+    wrt_check(!k && e.status == WR_EINVAL && wrt_has(&e, "WR_MEMORY_MAX"),
+              "kernel: memory 1e7 s refused (%s)", e.message);
     wr_kernel_config_init(&kc);
     kc.speed = 0.0;
     k = wr_kernel_create(t, &kc, &e);
