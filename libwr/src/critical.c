@@ -20,6 +20,7 @@
  * short cell uses, so their results do not change. */
 static const double twin_eta[3] = {1e-9, 1e-7, 1e-5};
 #define N_TWIN 3
+#define PROPAGATING 1e3
 
 typedef struct twins {
     const wr_track *track;
@@ -33,8 +34,8 @@ static wr_periodic *twin(twins *w, int k, wr_error *err)
 {
     wr_track_config cfg;
     int i, st;
-    if (w->p[k])
-        return w->p[k];
+    if (w->p[k] || w->t[k])
+        return w->p[k]; /* made, or already failed */
     if ((st = wr_track_get_config(w->track, &cfg))) {
         wr__err(err, st, "out of memory copying the track's configuration");
         return NULL;
@@ -82,7 +83,7 @@ static int phase_velocity(twins *w, double omega, double *c, const char **msg, w
     for (j = 0; j < 2; j++) {
         double complex l = lam[2 * j] + I * lam[2 * j + 1];
         double kappa = fabs(carg(l)) / w->bay;
-        if (fabs(log(cabs(l))) < 1e3 * twin_eta[k - 1] && kappa > 0)
+        if (fabs(log(cabs(l))) < PROPAGATING * twin_eta[k - 1] && kappa > 0)
             *c = fmin(*c, omega / kappa);
     }
     return WR_OK;
