@@ -368,9 +368,14 @@ WR_API void wr_periodic_destroy(wr_periodic *p);
 /** @return the message of the last error on p ("" if none). */
 WR_API const char *wr_periodic_errmsg(const wr_periodic *p);
 
-/** Per-frequency set-up: Bloch waves of the cell at omega (rad/s; any sign;
- *  0 is the static case).  @return WR_OK, WR_EINVAL (NaN/inf) or
- *  WR_ESINGULAR (no decaying solution, e.g. a free rail at omega = 0). */
+/** Highest |omega| (rad/s) the solvers accept: 2 pi x 10 MHz, far above
+ *  where a beam model of a rail means anything (a few 10 kHz). */
+#define WR_OMEGA_MAX 6.283185307179586e7
+
+/** Per-frequency set-up: Bloch waves of the cell at omega (rad/s; any sign,
+ *  |omega| <= WR_OMEGA_MAX; 0 is the static case).  @return WR_OK,
+ *  WR_EINVAL (NaN/inf or beyond WR_OMEGA_MAX) or WR_ESINGULAR (no decaying
+ *  solution, e.g. a free rail at omega = 0). */
 WR_API int wr_periodic_set_omega(wr_periodic *p, double omega);
 
 /** The four Bloch eigenvalues at the current omega, interleaved complex:

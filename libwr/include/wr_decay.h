@@ -82,7 +82,7 @@ extern "C" {
 
 /** The EN 15461 grid scaled by `spacing` (m; 1 gives sleeper bays):
  *  x[n] = d_n * spacing and its weights dx[n] (A.2), n = 0..28 (dx may be
- *  NULL).  @return WR_OK or WR_EINVAL (spacing not positive and finite, x
+ *  NULL).  @return WR_OK or WR_EINVAL (spacing not in (0, WR_BAY_MAX], x
  *  NULL). */
 WR_API int wr_decay_grid(double spacing, double *x, double *dx);
 

@@ -92,7 +92,7 @@ int wr_decay_weights(size_t n, const double *x, double *dx, wr_error *err)
 int wr_decay_grid(double spacing, double *x, double *dx)
 {
     int i;
-    if (!x || !wr__finite(spacing) || !(spacing > 0))
+    if (!x || !wr__finite(spacing) || !(spacing > 0) || spacing > WR_BAY_MAX)
         return WR_EINVAL;
     for (i = 0; i < WR_DECAY_NPOINTS; i++)
         x[i] = GRID_BAYS[i] * spacing;

@@ -441,8 +441,10 @@ int wr_finite_set_omega(wr_finite *f, double omega)
     if (!f)
         return WR_EINVAL;
     f->have_omega = 0;
-    if (!wr__finite(omega))
-        return wr__msg(f->errmsg, WR_EINVAL, "omega = %g rad/s: must be finite", omega);
+    if (!wr__finite(omega) || fabs(omega) > WR_OMEGA_MAX)
+        return wr__msg(f->errmsg, WR_EINVAL,
+                       "omega = %g rad/s: must be finite and within +-%g rad/s (WR_OMEGA_MAX)",
+                       omega, WR_OMEGA_MAX);
     f->omega = omega;
     wr__dsm_init(&f->dsm, &f->rail, omega, f->L0);
     kd = wr__dsm_decay(&f->dsm) * f->L0;

@@ -479,8 +479,10 @@ int wr_periodic_set_omega(wr_periodic *p, double omega)
     if (!p)
         return WR_EINVAL;
     p->have_omega = p->have_source = 0;
-    if (!wr__finite(omega))
-        return wr__msg(p->errmsg, WR_EINVAL, "omega = %g rad/s: must be finite", omega);
+    if (!wr__finite(omega) || fabs(omega) > WR_OMEGA_MAX)
+        return wr__msg(p->errmsg, WR_EINVAL,
+                       "omega = %g rad/s: must be finite and within +-%g rad/s (WR_OMEGA_MAX)",
+                       omega, WR_OMEGA_MAX);
     p->omega = omega;
     wr__beam_init(&p->beam, &p->track->cfg.rail, omega);
     for (k = 0; k < p->nseg; k++) {

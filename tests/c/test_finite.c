@@ -767,9 +767,9 @@ static void refuses_bad_frequency_and_points(void)
               wr_finite_errmsg(f));
     st = wr_finite_set_omega(f, NAN);
     wrt_check(st == WR_EINVAL, "set_omega(NaN) -> WR_EINVAL: %s", wr_finite_errmsg(f));
-    st = wr_finite_set_omega(f, 1e9);
+    st = wr_finite_set_omega(f, WR_OMEGA_MAX);
     wrt_check(st == WR_EINVAL && strstr(wr_finite_errmsg(f), "max_element"),
-              "set_omega(1e9 rad/s) -> WR_EINVAL (mesh too coarse): %s", wr_finite_errmsg(f));
+              "set_omega(WR_OMEGA_MAX) -> WR_EINVAL (mesh too coarse): %s", wr_finite_errmsg(f));
     wr_finite_set_omega(f, 1000.0);
     st = wr_finite_solve(f, 1, &x, 1, &bad, w, NULL);
     wrt_check(st == WR_EINVAL && strstr(wr_finite_errmsg(f), "x[0] = 9") && w[0] == 7,

@@ -525,6 +525,31 @@ static void nulls_and_counts(void)
               "constructors accept err = NULL");
 }
 
+/* Hostile arguments of solver calls (not configurations): the frequency
+ * of the periodic and finite solvers, the decay grid's spacing. */
+static void calls(void)
+{
+    static const double om[] = {NAN, INFINITY, -INFINITY, 1e308, -1e308, 4.9e-324, 0.0, -1.0};
+    field f = {"omega", 0, 0, -WR_OMEGA_MAX, WR_OMEGA_MAX, 0, 0, 0};
+    wr_periodic *p = wr_periodic_create(paper, NULL);
+    size_t k;
+    double g[3 * WR_DECAY_NPOINTS];
+    for (k = 0; k < sizeof om / sizeof om[0]; k++) {
+        int st = wr_periodic_set_omega(p, om[k]);
+        classify("periodic", &f, om[k], st, wr_periodic_errmsg(p));
+    }
+    wr_periodic_destroy(p);
+    f.name = "spacing";
+    f.lo = 0;
+    f.hi = WR_BAY_MAX;
+    f.lo_open = 1;
+    for (k = 0; k < sizeof hostile / sizeof hostile[0]; k++) {
+        int st = wr_decay_grid(hostile[k], g, NULL);
+        /* no handle, no message: the status is the whole answer */
+        classify("decay_grid", &f, hostile[k], st, st ? "spacing" : "");
+    }
+}
+
 void wrt_suite_hostile(void)
 {
     static const double tab[4] = {1e-9, 5e-10, 1e-9, 5e-10};
@@ -543,6 +568,7 @@ void wrt_suite_hostile(void)
     decay_fields();
     profile_fields();
     set_fields();
+    calls();
     nulls_and_counts();
     printf("# hostile: tried %d, clean %d, accepted correct %d, accepted impossible %d (+%d known, "
            "another module's), wrong %d, crash 0, hang 0\n",

@@ -958,9 +958,9 @@ static void long_cell_errors(void)
     char msg[WR_ERRMSG_SIZE];
     int st = wr_periodic_set_omega(p, WRT_TWO_PI * 1e12);
     snprintf(msg, sizeof msg, "%s", wr_periodic_errmsg(p));
-    wrt_check(st == WR_ENOMEM && strstr(msg, "pieces") &&
+    wrt_check(st == WR_EINVAL && strstr(msg, "WR_OMEGA_MAX") &&
                   wr_periodic_set_source(p, 0.1) == WR_ENOTREADY,
-              "60 m cell at 1e12 Hz: refused (%d): %s", st, msg);
+              "60 m cell at 1e12 Hz: beyond WR_OMEGA_MAX, refused (%d): %s", st, msg);
     st = wr_periodic_set_omega(p, WRT_TWO_PI * 1000) || wr_periodic_set_source(p, 0.3) ||
          wr_periodic_eval(p, 1, &x, g, NULL);
     wrt_check(st == WR_OK && isfinite(g[0]) && g[0] != 0, "the same solver at 1 kHz afterwards: %s",
