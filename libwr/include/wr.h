@@ -272,13 +272,14 @@ WR_API wr_attachment wr_attachment_measured(double x, size_t n_points, const dou
  *  array of n_attachments entries, or NULL) and wr_track_config_free only
  *  resets the fields.  Do not copy an owning configuration by value (two
  *  owners); use wr_track_config_copy.  wr_track_create copies everything. */
-/** Longest cell (m): a support less often than every kilometre is no
- *  track (and the cell's positions stay well within WR_POSITION_MAX). */
+/** Longest cell (m; bay must be in (0, WR_BAY_MAX]): a support less often
+ *  than every kilometre is no track (and the cell's positions stay well
+ *  within WR_POSITION_MAX). */
 #define WR_BAY_MAX 1e3
 
 typedef struct wr_track_config {
     wr_rail rail;
-    double bay;                 /* cell length, m, in (0, WR_BAY_MAX] */
+    double bay;                 /* cell length, m */
     int n_attachments;          /* >= 0 */
     wr_attachment *attachments; /* n_attachments entries, any order */
     int capacity;               /* owned entries (0: not owned), see above */
