@@ -732,8 +732,8 @@ static void refuses_bad_mesh_limits(void)
     wrt_check(create_status(&fc, "max_sources", msg) == WR_EINVAL,
               "absurd max_sources -> WR_EINVAL: %s", msg);
     fc = base;
-    fc.x_end = 1e9;
-    fc.max_element = 1e-3;
+    fc.x_end = 9e5;
+    fc.max_element = 1e-4;
     wrt_check(create_status(&fc, "nodes", msg) == WR_ENOMEM, "absurd mesh -> WR_ENOMEM: %s", msg);
     wr_track_config_paper(&tc, WR_PAD_STIFF, 0.544, 1);
     wrt_check(wr_finite_config_periodic(&fc, &tc, 0, 0, abuf, MAXA, &err) == WR_EINVAL,
@@ -767,9 +767,9 @@ static void refuses_bad_frequency_and_points(void)
               wr_finite_errmsg(f));
     st = wr_finite_set_omega(f, NAN);
     wrt_check(st == WR_EINVAL, "set_omega(NaN) -> WR_EINVAL: %s", wr_finite_errmsg(f));
-    st = wr_finite_set_omega(f, 1e9);
+    st = wr_finite_set_omega(f, WR_OMEGA_MAX);
     wrt_check(st == WR_EINVAL && strstr(wr_finite_errmsg(f), "max_element"),
-              "set_omega(1e9 rad/s) -> WR_EINVAL (mesh too coarse): %s", wr_finite_errmsg(f));
+              "set_omega(WR_OMEGA_MAX) -> WR_EINVAL (mesh too coarse): %s", wr_finite_errmsg(f));
     wr_finite_set_omega(f, 1000.0);
     st = wr_finite_solve(f, 1, &x, 1, &bad, w, NULL);
     wrt_check(st == WR_EINVAL && strstr(wr_finite_errmsg(f), "x[0] = 9") && w[0] == 7,
