@@ -403,9 +403,9 @@ def cli_entries(D):
         E("run --speed 1 --vehicle bogie.toml", lambda: _cli_ok(
             ["run", "--speed", "1", "--vehicle", veh, "--length", "0.01"] + fast),
           expect="accept", check=lambda r: _strict_json(r[0])["wheels_count"] == 2),
-        E("run --bay 2.0 (NaN critical speed) prints strict JSON", lambda: _cli_ok(
+        E("run --bay 2.0 (a long cell) prints strict JSON with its critical speed", lambda: _cli_ok(
             ["run", "--bay", "2.0", "--length", "0.2"] + fast), expect="accept",
-          check=lambda r: _strict_json(r[0])["critical_speed_m_per_s"] is None),
+          check=lambda r: _strict_json(r[0])["critical_speed_m_per_s"] > 0),
         E("run --track escape.toml: escape codes in the name", lambda: _cli_ok(
             ["run", "--track", esc, "--length", "0.6"] + fast), expect="accept",
           check=lambda r: "\x1b" not in r[1] and "\\x1b[2J" in r[1]),
@@ -422,9 +422,6 @@ def cli_entries(D):
     ]
     entries += defect_option_entries(D, esc)
     return entries
-
-
-SOURCES_OPEN = "sources: defect source plausibility limits"
 
 
 def defect_option_entries(D, track):
@@ -457,13 +454,11 @@ def defect_option_entries(D, track):
              (["run", "--flat-position", "0.3"], "--flat-length"),
              (["run", "--wheels", "3", "--spacing", "0.1"], "offsets"),
              (["run", "--speed", "1e308"], "speed"), (["run", "--memory", "1e308"], "memory")]
-    known = {"run --joint 0.01,1e300,1.0": SOURCES_OPEN, "run --dip 1e300,0.1,0.5": SOURCES_OPEN}
     # the messages name the parameter as the API does ("flat: length = ..."),
     # so only the FIFO and option entries check a name
     quick = ["--length", "0.3", "--memory", "0.02", "--fmax", "2000"]  # if it is accepted
     out = [Entry("cli", " ".join(a), (lambda a=a: _cli_refused(["run"] + quick + a[1:] if a[0] == "run" else a)),
-                 name if name in ("FIFO", "--measured", "--flat-length", "time", "length") else "",
-                 known=known.get(" ".join(a), ""))
+                 name if name in ("FIFO", "--measured", "--flat-length", "time", "length") else "")
            for a, name in runs if " ".join(a) not in ("run --dip -0.05,0.1,0.5",
                                                       "run --rail-step -0.05,0.5",
                                                       "run --rail-step 0,0.5")]
@@ -487,10 +482,8 @@ FILES = {
         ("negative bay", CELL.replace("0.6", "-0.6").encode(), "bay", ""),
         ("nan stiffness", CELL.replace("1e8", "nan").encode(), "k", ""),
         ("1e400 stiffness", CELL.replace("1e8", "1e400").encode(), "k", ""),
-        ("rail E = 1.4e5 Pa", b"[rail]\nE = 1.4e5\n" + CELL.encode(), "E",
-         "rel-c: rail plausibility limits"),
-        ("kappa = 40", b"[rail]\nkappa = 40.0\n" + CELL.encode(), "kappa",
-         "rel-c: rail plausibility limits"),
+        ("rail E = 1.4e5 Pa", b"[rail]\nE = 1.4e5\n" + CELL.encode(), "E", ""),
+        ("kappa = 40", b"[rail]\nkappa = 40.0\n" + CELL.encode(), "kappa", ""),
         ("attachment outside the cell", CELL.replace("x = 0.0", "x = 0.7").encode(), "x", ""),
     ],
     "vehicle": [
