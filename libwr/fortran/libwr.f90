@@ -50,6 +50,7 @@ module libwr
   ! (no version constants: the version is kept in wr.h only; call wr_version())
   ! enum wr_status
   integer(c_int), parameter :: WR_OK = 0, WR_INFO_CONTACT_LOST = 1, WR_INFO_NEAR_CRITICAL = 2, &
+                               WR_INFO_NOT_PASSIVE = 4, WR_INFO_SELF_EXCITED = 8, &
                                WR_EINVAL = -1, WR_ENOMEM = -2, WR_ESINGULAR = -3, WR_ENOTREADY = -4, &
                                WR_EINTERNAL = -5, WR_EIO = -6, WR_EUNAVAILABLE = -7
   integer(c_int), parameter :: WR_ERRMSG_SIZE = 256
@@ -126,6 +127,10 @@ module libwr
     integer(c_int) :: dofs, wheels
     type(c_ptr) :: mass, damping, stiffness, force, wheel_dof
   end type wr_vehicle_config
+
+  type, bind(c) :: wr_passivity
+    real(c_double) :: margin, frequency, relative, band
+  end type wr_passivity
 
   type, bind(c) :: wr_train_config
     type(c_ptr) :: hertz
@@ -628,6 +633,19 @@ module libwr
       type(c_ptr), value :: c
       integer(c_size_t) :: wr_contact_lost_steps
     end function wr_contact_lost_steps
+
+    function wr_contact_flags(c) bind(c, name="wr_contact_flags")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: c
+      integer(c_int) :: wr_contact_flags
+    end function wr_contact_flags
+
+    function wr_contact_passivity(c, out) bind(c, name="wr_contact_passivity")
+      import :: c_ptr, c_int, wr_passivity
+      type(c_ptr), value :: c
+      type(wr_passivity), intent(out) :: out
+      integer(c_int) :: wr_contact_passivity
+    end function wr_contact_passivity
     ! ---- excitation sources (wr_profile.h); a wr_source * is type(c_ptr)
     function wr_source_flat_create(length, radius, shape, rounded_length, position, err) &
         bind(c, name="wr_source_flat_create")
@@ -879,6 +897,38 @@ module libwr
       integer(c_int), value :: i
       integer(c_size_t) :: wr_train_lost_steps
     end function wr_train_lost_steps
+
+    ! A(2, wheels, wheels, count) complex as (re, im) pairs, C's [count][N][N][2]
+    function wr_passivity_margin(wheels, count, A, margin, err) bind(c, name="wr_passivity_margin")
+      import :: c_int, c_size_t, c_double, wr_error
+      integer(c_int), value :: wheels
+      integer(c_size_t), value :: count
+      real(c_double), intent(in) :: A(*)
+      real(c_double), intent(out) :: margin(*)
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_passivity_margin
+    end function wr_passivity_margin
+
+    function wr_kernel_set_passivity(set, out, err) bind(c, name="wr_kernel_set_passivity")
+      import :: c_ptr, c_int, wr_passivity, wr_error
+      type(c_ptr), value :: set
+      type(wr_passivity), intent(out) :: out
+      type(wr_error), intent(out) :: err
+      integer(c_int) :: wr_kernel_set_passivity
+    end function wr_kernel_set_passivity
+
+    function wr_train_flags(t) bind(c, name="wr_train_flags")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: t
+      integer(c_int) :: wr_train_flags
+    end function wr_train_flags
+
+    function wr_train_passivity(t, out) bind(c, name="wr_train_passivity")
+      import :: c_ptr, c_int, wr_passivity
+      type(c_ptr), value :: t
+      type(wr_passivity), intent(out) :: out
+      integer(c_int) :: wr_train_passivity
+    end function wr_train_passivity
 
     function wr_train_vehicle_state(t, x, v) bind(c, name="wr_train_vehicle_state")
       import :: c_ptr, c_int

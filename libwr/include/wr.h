@@ -67,7 +67,14 @@ typedef enum wr_status {
     WR_INFO_CONTACT_LOST = 1, /* success; the wheel lost contact at least once */
     WR_INFO_NEAR_CRITICAL = 2, /* success; the speed is >= 0.7 of the track's critical
                                   speed (wr_critical.h).  Positive codes are flags:
-                                  a run may return both OR-ed (3). */
+                                  a run may return several OR-ed (3). */
+    WR_INFO_NOT_PASSIVE = 4,  /* success; the stepper's kernel tables can feed energy
+                                 into the wheels' loop (wr_train.h, "Passivity"):
+                                 a run on them may grow without excitation */
+    WR_INFO_SELF_EXCITED = 8, /* success; contact was lost on a smooth rail (every
+                                 roughness so far zero, static start): nothing
+                                 but the model's own instability or the sleepers'
+                                 passing excited it */
     WR_EINVAL = -1,           /* an argument is out of range, NaN or inf */
     WR_ENOMEM = -2,           /* allocation failed or would be absurdly large */
     WR_ESINGULAR = -3,        /* the problem has no unique solution here */

@@ -124,6 +124,32 @@ WR_API int wr_contact_step(wr_contact *c, double r, double out[3]);
 WR_API int wr_contact_run(wr_contact *c, size_t n, const double *r, double *force,
                           double *rail, double *wheel);
 
+/** The passivity of a stepper's tables (wr_train.h, "Passivity"): the
+ *  largest margin (m/N) of the phase-averaged tables' receptance over
+ *  20 Hz <= f <= band (margin 0 if band < 20 Hz), the frequency (Hz) where it is reached, the margin over
+ *  the largest |A_ii| of the band (relative) and band = 1/(4 dt) (Hz).
+ *  A relative margin above WR_PASSIVITY_TOLERANCE sets WR_INFO_NOT_PASSIVE. */
+typedef struct wr_passivity {
+    double margin;    /* m/N; <= 0: the tables only absorb energy */
+    double frequency; /* Hz */
+    double relative;  /* margin / max_f max_i |A_ii(f)| */
+    double band;      /* Hz, the top of the band scanned */
+} wr_passivity;
+
+/* The relative margin above which tables are flagged: the cross tables'
+ * lag cut (1e-6 of the largest self entry by default) moves the margin by
+ * about that much, so a smaller positive margin is not a property of the
+ * law. */
+#define WR_PASSIVITY_TOLERANCE 1e-6
+
+/** The flags of every step since create OR-ed (WR_INFO_*; 0 for NULL),
+ *  WR_INFO_NOT_PASSIVE already before the first step. */
+WR_API int wr_contact_flags(const wr_contact *c);
+
+/** The passivity of the stepper's table, computed at create.
+ *  @return WR_OK or WR_EINVAL (NULL). */
+WR_API int wr_contact_passivity(const wr_contact *c, wr_passivity *out);
+
 /** Steps done so far (the next step's index) and steps without contact. */
 WR_API size_t wr_contact_steps(const wr_contact *c);
 WR_API size_t wr_contact_lost_steps(const wr_contact *c);

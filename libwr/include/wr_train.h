@@ -101,8 +101,39 @@
  * 0.544 m, 60 m/s: sum_k K = 1.56e-8 m/N against 1.28e-8 truncated and
  * G(0) = 0.99e-8), and the self tables are no longer wr_kernel_create's.
  * The even variant H(t) (g(t) + g(-t)), which keeps Re G and the statics,
- * is not passive either (tried).  Use causal = 1 for coupled wheels on
- * soft pads; single-wheel runs stay on the truncated model.
+ * is not passive either (tried).  causal = 1 is a legacy option, kept (and
+ * the default stays 0) for tracks whose hysteretic law is to be kept as it
+ * is: it repairs the symptom, not the law.  A track whose attachments all
+ * have causal damping laws (prony, zener or viscous; the causal twins of
+ * the publication's tracks) has g(t < 0) = 0, so its ordinary tables are
+ * already causal and passive, with the statics of G(0): prefer that.
+ *
+ * Passivity (passivity.c).  The rail as the stepper sees it is the
+ * discrete receptance matrix A_ij(w) = sum_k mean_p K_ij[p][k] e^{-i w k dt}
+ * of the phase-averaged tables.  Harmonic forces Q put the power
+ * -(w/2) Q^H H Q into it, H = (A - A^H)/2i, so the margin at w is the
+ * largest eigenvalue of the Hermitian H (m/N; for N = 1, Im A_00): <= 0
+ * passive, > 0 where the tables can give energy back to the wheels and a
+ * run may grow on a smooth rail.  The scan covers 20 Hz <= f <= 1/(4 dt)
+ * on a grid a quarter of 1 / (the longest lag's time) apart.  Below 20 Hz
+ * the loads' motion dominates H: the moving static compliance is not
+ * symmetric (a wheel meets the basin of the wheel ahead lagging behind
+ * it), which gives any damped track with any law a positive eigenvalue as
+ * w -> 0 whose power vanishes with w (measured on passive tables: positive
+ * below 5-11 Hz at 40-60 m/s, none above).  Above 1/(4 dt) the hat
+ * quadrature's aliasing, not the law, sets Im A (tables of a passive law
+ * have a small positive margin near the Nyquist frequency too), and the
+ * step limit keeps that band stable.  A stepper whose tables have a
+ * relative margin (margin / max |A_ii|) above WR_PASSIVITY_TOLERANCE
+ * returns WR_INFO_NOT_PASSIVE from every step.  Measured (4 mm steps,
+ * 0.1 s memory): the hysteretic soft-pad track (0.544 m) with two wheels
+ * 2.5 m apart at 40 m/s, +3.1e-3 at 935 Hz (0.6 m apart: +1.2e-2 at
+ * 945 Hz); the same pairs on causal = 1 tables, -2.7e-3 and -1.3e-3
+ * (tests/c/test_passivity.c).  The margin is a property of the
+ * phase-averaged tables: an instability driven by the sleepers' passing
+ * (parametric, phase by phase) does not show in it.  Independently of the
+ * margin, a static start that loses contact while every roughness so far
+ * was zero returns WR_INFO_SELF_EXCITED from that step.
  *
  * Vehicle.  n degrees of freedom x (m or rad), symmetric mass M (positive
  * definite), damping C and stiffness K (symmetric, NULL for zero), constant
@@ -186,7 +217,8 @@ typedef struct wr_kernel_set_config {
     int causal;       /* 0: the tables of wr_kernel_create's model (the
                          hysteretic g(t) truncated at t = 0); 1: every table,
                          self ones included, from the causal time function
-                         g_c(t) = H(t) (g(t) - g(-t)), see "Causal tables" */
+                         g_c(t) = H(t) (g(t) - g(-t)), see "Causal tables"
+                         (a legacy option) */
 } wr_kernel_set_config;
 
 /** tolerance = 1e-6, causal = 0. */
@@ -292,8 +324,9 @@ WR_API int wr_train_static_loads(const wr_train *t, double *loads);
 /** One step with roughness r[i] (m, at wheel i, positive downward; NULL:
  *  smooth).  out (may be NULL) receives out[3 i + 0..2] = Q_i (N), w_i (m,
  *  rail under wheel i), z_i (m, wheel i).  @return WR_OK or the flags
- *  WR_INFO_CONTACT_LOST (some wheel has Q = 0 this step) and
- *  WR_INFO_NEAR_CRITICAL, or WR_EINVAL (r not finite, overflow; the stepper
+ *  WR_INFO_CONTACT_LOST (some wheel has Q = 0 this step),
+ *  WR_INFO_NEAR_CRITICAL, WR_INFO_NOT_PASSIVE and WR_INFO_SELF_EXCITED
+ *  (see "Passivity"), or WR_EINVAL (r not finite, overflow; the stepper
  *  is left unchanged) or WR_EINTERNAL. */
 WR_API int wr_train_step(wr_train *t, const double *r, double *out);
 
@@ -302,6 +335,26 @@ WR_API int wr_train_step(wr_train *t, const double *r, double *out);
  *  or the first error (outputs filled up to that step). */
 WR_API int wr_train_run(wr_train *t, size_t n, const double *r, double *force, double *rail,
                         double *wheel);
+
+/** The margin of each of `count` complex N x N receptance matrices A
+ *  ([count][N][N][2], re then im, m/N) as defined under "Passivity": the
+ *  largest eigenvalue of (A - A^H)/2i (m/N).  margin [count].
+ *  @return WR_OK or WR_EINVAL (wheels outside [1, 64], NULL, not finite). */
+WR_API int wr_passivity_margin(int wheels, size_t count, const double *A, double *margin,
+                               wr_error *err);
+
+/** The passivity scan of a set's tables ("Passivity"; wr_passivity in
+ *  wr_contact.h).  Cost: one FFT per pair of at least 4 x the longest lag.
+ *  @return WR_OK, WR_EINVAL or WR_ENOMEM. */
+WR_API int wr_kernel_set_passivity(const wr_kernel_set *set, wr_passivity *out, wr_error *err);
+
+/** The flags of every step since create OR-ed (WR_INFO_*; 0 for NULL);
+ *  WR_INFO_NOT_PASSIVE and WR_INFO_NEAR_CRITICAL already before the first. */
+WR_API int wr_train_flags(const wr_train *t);
+
+/** The passivity of the stepper's tables, scanned at create.
+ *  @return WR_OK or WR_EINVAL (NULL). */
+WR_API int wr_train_passivity(const wr_train *t, wr_passivity *out);
 
 /** Steps done; steps in which wheel i had no contact (0 for bad i). */
 WR_API size_t wr_train_steps(const wr_train *t);

@@ -207,6 +207,13 @@ size_t wr_contact_steps(const wr_contact *c) { return c ? wr_train_steps(c->t) :
 
 size_t wr_contact_lost_steps(const wr_contact *c) { return c ? wr_train_lost_steps(c->t, 0) : 0; }
 
+int wr_contact_flags(const wr_contact *c) { return c ? wr_train_flags(c->t) : 0; }
+
+int wr_contact_passivity(const wr_contact *c, wr_passivity *out)
+{
+    return c ? wr_train_passivity(c->t, out) : WR_EINVAL;
+}
+
 int wr_contact_step(wr_contact *c, double r, double out[3])
 {
     if (!c)

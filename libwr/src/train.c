@@ -36,7 +36,9 @@ struct wr_train {
     double *To, *to;    /* statics of the other dofs: x_o = to - To z ([n-N][N], [n-N]) */
     int *odof;          /* [n - N] the other dofs */
     size_t steps, *lost;
-    int info;
+    int info;           /* flags of every step: near critical, not passive */
+    int seen, excited;  /* flags returned so far; 1 once any roughness was nonzero */
+    wr_passivity pas;   /* the tables' passivity (passivity.c) */
     double *y;          /* [2n] x then v */
     double *F;          /* [n] last force u = f - E Q */
     double *delta;      /* [N] last compressions */
@@ -626,6 +628,10 @@ static wr_train *build(const wr_kernel_set *set, const wr_vehicle_config *v,
         wr_kernel_set_size(set, NULL, NULL, NULL, &step);
         t->info = (vcr > 0 && step / t->dt >= WR_CRITICAL_RATIO * vcr) ? WR_INFO_NEAR_CRITICAL : 0;
     }
+    if (wr_kernel_set_passivity(set, &t->pas, err))
+        goto fail;
+    if (t->pas.relative > WR_PASSIVITY_TOLERANCE)
+        t->info |= WR_INFO_NOT_PASSIVE;
     for (i = 0; i < N * N; i++) {
         int f, L;
         wr_kernel_set_table(set, i / N, i % N, &f, &L);
@@ -828,7 +834,18 @@ int wr__train_history_blocks(wr_train *t, int blk)
 
 void wr__train_set_info(wr_train *t, double v_cr, double V)
 {
-    t->info = (v_cr > 0 && V >= WR_CRITICAL_RATIO * v_cr) ? WR_INFO_NEAR_CRITICAL : 0;
+    t->info = (t->info & ~WR_INFO_NEAR_CRITICAL) |
+              ((v_cr > 0 && V >= WR_CRITICAL_RATIO * v_cr) ? WR_INFO_NEAR_CRITICAL : 0);
+}
+
+int wr_train_flags(const wr_train *t) { return t ? t->seen | t->info : 0; }
+
+int wr_train_passivity(const wr_train *t, wr_passivity *out)
+{
+    if (!t || !out)
+        return WR_EINVAL;
+    *out = t->pas;
+    return WR_OK;
 }
 
 const char *wr_train_errmsg(const wr_train *t) { return t ? t->errmsg : ""; }
@@ -1008,7 +1025,12 @@ int wr_train_step(wr_train *t, const double *r, double *out)
             out[3 * i + 2] = t->y[t->wd[i]];
         }
     }
+    for (i = 0; r && i < N; i++)
+        t->excited |= r[i] != 0;
     t->steps++;
+    if (st && !t->excited && t->start == WR_START_STATIC)
+        st |= WR_INFO_SELF_EXCITED;
+    t->seen |= st;
     return st | t->info;
 }
 

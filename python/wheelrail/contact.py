@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from . import checks, defaults, errors
+from . import checks, defaults, errors, stability
 from ._native import as_double_array, check, check_error, dptr, dptr_out, ffi, lib, new_error
 from .defects import WHEEL_RADIUS
 from .green import Kernel
@@ -241,6 +241,8 @@ class Result(RunArrays):
     track: object = None
     critical_speed: float = float("nan")  # m/s, of the kernel's track (nan: custom table)
     near_critical: bool = False          # speed >= wr.critical.RATIO * critical_speed
+    flags: int = 0                       # the stepper's WR_INFO_* flags, OR-ed
+    passivity: object = None             # wr.stability.Passivity of the table, or None
 
     def harmonics(self, quantity: str = "contact_force", count: int = 8, bays: int | None = None):
         """Harmonic amplitudes of a smooth-rail steady state at h V / l, from
@@ -286,7 +288,8 @@ class Result(RunArrays):
                "lost_contact_steps": int(self.lost_contact_steps),
                "critical_speed_m_per_s": self.critical_speed,
                "near_critical_speed": bool(self.near_critical),
-               "kernel_time_s": self.kernel_time, "run_time_s": self.run_time}
+               "kernel_time_s": self.kernel_time, "run_time_s": self.run_time,
+               **stability.summary_fields(self.flags, self.passivity, self.lost_contact_steps)}
         for name in ("contact_force", "rail_displacement", "wheel_displacement", "roughness"):
             a = getattr(self, name)[s]
             unit = "n" if name == "contact_force" else "m"
@@ -414,9 +417,14 @@ def simulate(track, speed: float = defaults.KERNEL["speed"], roughness=None,
     steps = np.arange(n)
     with kernel._native.use() as kh:
         v_cr = float(lib.wr_kernel_critical_speed(kh)) or float("nan")
+    flags |= int(lib.wr_contact_flags(c))
+    passivity = stability.of_stepper(c, lib.wr_contact_passivity)
+    lost = int(lib.wr_contact_lost_steps(c))
+    stability.warn(flags, passivity, lost)
     return Result(t=steps * kernel.dt, x=steps * kernel.step, contact_force=Q, rail_displacement=w,
                   wheel_displacement=z, roughness=r, dt=kernel.dt, step=kernel.step, speed=kernel.speed,
                   wheel=wheel, start=start, lost_contact_steps=int(lib.wr_contact_lost_steps(c)),
                   kernel_time=t_kernel, run_time=t_run, track=track,
                   critical_speed=v_cr,
-                  near_critical=bool(flags & lib.WR_INFO_NEAR_CRITICAL))
+                  near_critical=bool(flags & lib.WR_INFO_NEAR_CRITICAL), flags=flags,
+                  passivity=passivity)

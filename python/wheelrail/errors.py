@@ -31,3 +31,18 @@ class WrRuntimeError(WrError, RuntimeError):
 
 class WrIOError(WrError, OSError):
     """A file could not be read or written (WR_EIO)."""
+
+
+class StabilityWarning(UserWarning):
+    """A run whose result may be the model's own instability, not physics
+    (wr_train.h, "Passivity"); the run's summary() says the same."""
+
+
+class NotPassiveWarning(StabilityWarning):
+    """The run's kernel tables can feed energy into the wheels' loop
+    (WR_INFO_NOT_PASSIVE): their passivity margin is positive."""
+
+
+class SelfExcitedWarning(StabilityWarning):
+    """Contact was lost on a smooth rail from a static start
+    (WR_INFO_SELF_EXCITED): nothing but the model excited it."""

@@ -43,7 +43,7 @@ import math
 
 import numpy as np
 
-from . import checks
+from . import checks, stability
 from .track import Track
 from .vehicle import Vehicle
 
@@ -179,16 +179,16 @@ def rail_from_tables(tables, n_wheels: int, dt: float, f_hz) -> np.ndarray:
 
 
 def passivity_margin(A) -> np.ndarray:
-    """The largest eigenvalue (m/N) of the anti-Hermitian part (A - A^H) / 2i
-    of receptance matrices A (len(f), N, N), per frequency.  A passive
-    coupling (one that only absorbs energy: -w Im of the energy form >= 0)
-    has it <= 0; where it is positive the rail between the wheels can feed
-    energy into their loop, and the N-wheel system may be unstable.  The
-    hysteretic receptance is passive; its causal truncation (the
-    time-domain model's) need not be, between wheels a few metres apart
-    where the rail's own loss factor is the only damping (tests)."""
-    A = np.asarray(A)
-    return np.array([np.linalg.eigvalsh((x - x.conj().T) / 2j).max() for x in A])
+    """The passivity margin (m/N) of receptance matrices A (len(f), N, N)
+    per frequency, as libwr defines it (wr_passivity_margin, wr_train.h
+    "Passivity"; wheelrail.stability.margin): the largest eigenvalue of the
+    anti-Hermitian part (A - A^H)/2i.  A passive
+    coupling has it <= 0; where it is positive the rail between the wheels
+    can feed energy into their loop, and the N-wheel system may be
+    unstable.  The hysteretic receptance is passive; its causal truncation
+    (the time-domain model's) need not be, between wheels a few metres
+    apart where the rail's own loss factor is the only damping (tests)."""
+    return stability.margin(A)
 
 
 # ------------------------------------------------------------------ solution

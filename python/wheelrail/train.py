@@ -34,6 +34,8 @@ from .contact import (DEFAULT_STEP, RUN_BYTES_PER_STEP, STARTS, Result, Wheel, _
                       check_run_arguments, dt_limit)
 from .defects import MeasuredProfile, WheelFlat
 from .memory import require
+from .stability import Passivity
+from . import stability
 from .track import Track
 from .vehicle import Vehicle
 
@@ -151,6 +153,15 @@ class KernelSet(NativeObject):
                 self.phases, lags[0]).copy()
         return int(first[0]), K
 
+    def passivity(self) -> "Passivity":
+        """The tables' passivity scan (wr_kernel_set_passivity): the largest
+        margin of their phase-averaged receptance over 20 Hz <= f <= 1/(4 dt)
+        (m/N, <= 0 passive), where, and relative to the largest |A_ii|."""
+        out, err = ffi.new("wr_passivity *"), new_error()
+        with self._native.use() as s:
+            check_error(lib.wr_kernel_set_passivity(s, out, err), err)
+        return Passivity.of(out)
+
     def tables(self) -> dict:
         """{(i, j): (lag_first, K)} of the pairs with a table."""
         out = {}
@@ -211,6 +222,8 @@ class TrainResult:
     track: object = None
     critical_speed: float = float("nan")
     near_critical: bool = False
+    flags: int = 0                      # the stepper's WR_INFO_* flags, OR-ed
+    passivity: Passivity | None = None  # the kernel tables' scan (wr_train_passivity)
 
     @property
     def n_wheels(self) -> int:
@@ -230,7 +243,8 @@ class TrainResult:
                       speed=self.speed, lost_contact_steps=int(self.lost_contact_steps[i]),
                       wheel=wheel, start=self.start, kernel_time=self.kernel_time,
                       run_time=self.run_time, track=self.track,
-                      critical_speed=self.critical_speed, near_critical=self.near_critical)
+                      critical_speed=self.critical_speed, near_critical=self.near_critical,
+                      flags=self.flags, passivity=self.passivity)
 
     def summary(self, skip: float = 0.0) -> dict:
         """The run's settings and, under "wheels", each wheel's summary
@@ -239,11 +253,14 @@ class TrainResult:
                "step_m": self.step, "speed_m_per_s": self.speed, "start": self.start,
                "vehicle": self.vehicle.name, "critical_speed_m_per_s": self.critical_speed,
                "near_critical_speed": bool(self.near_critical),
-               "kernel_time_s": self.kernel_time, "run_time_s": self.run_time, "wheels": []}
+               "kernel_time_s": self.kernel_time, "run_time_s": self.run_time,
+               **stability.summary_fields(self.flags, self.passivity, self.lost_contact_steps),
+               "wheels": []}
         for i in range(self.n_wheels):
             s = self.wheel(i).summary(skip)
             for k in ("steps", "dt_s", "step_m", "speed_m_per_s", "start", "kernel_time_s",
-                      "run_time_s", "critical_speed_m_per_s", "near_critical_speed"):
+                      "run_time_s", "critical_speed_m_per_s", "near_critical_speed",
+                      *stability.summary_fields(0, None, 0)):
                 s.pop(k)
             out["wheels"].append({"wheel": i, "offset_m": self.vehicle.offsets[i],
                                   "static_load_n": float(self.static_loads[i]), **s})
@@ -384,12 +401,14 @@ def simulate(track, vehicle: Vehicle, speed: float = defaults.KERNEL["speed"], r
     Q, w, z = np.empty((n, N)), np.empty((n, N)), np.empty((n, N))
     loads = np.empty(N)
     t1 = time.perf_counter()
-    flags = train._native.call(lib.wr_train_run, n, dptr(r), dptr_out(Q), dptr_out(w),
-                               dptr_out(z))
+    train._native.call(lib.wr_train_run, n, dptr(r), dptr_out(Q), dptr_out(w), dptr_out(z))
     t_run = time.perf_counter() - t1
     with train._native.use() as th:
         check_error(lib.wr_train_static_loads(th, dptr_out(loads)), err)
         lost = np.array([lib.wr_train_lost_steps(th, i) for i in range(N)], dtype=np.int64)
+        flags = int(lib.wr_train_flags(th))
+        passivity = stability.of_stepper(th, lib.wr_train_passivity)
+    stability.warn(flags, passivity, lost)
     del keep_v, keep_t
     steps = np.arange(n)
     return TrainResult(t=steps * kernel_set.dt, x=steps * kernel_set.step, contact_force=Q,
@@ -398,7 +417,8 @@ def simulate(track, vehicle: Vehicle, speed: float = defaults.KERNEL["speed"], r
                        static_loads=loads, lost_contact_steps=lost, start=start,
                        kernel_time=t_kernel, run_time=t_run, track=track,
                        critical_speed=kernel_set.critical_speed,
-                       near_critical=bool(flags & lib.WR_INFO_NEAR_CRITICAL))
+                       near_critical=bool(flags & lib.WR_INFO_NEAR_CRITICAL), flags=flags,
+                       passivity=passivity)
 
 
 class _Train(NativeObject):

@@ -184,7 +184,8 @@ static void statics(void)
     W = malloc(sizeof(double) * 2 * nsteps);
     rigid_init(&rv, 2, mass, load);
     tr = wr_train_create(s, &rv.v, &rv.tc, NULL);
-    ok = tr && wr_train_run(tr, (size_t)nsteps, NULL, Q, W, NULL) == WR_OK;
+    /* the hysteretic tables are flagged not passive (test_passivity.c); no other flag */
+    ok = tr && (wr_train_run(tr, (size_t)nsteps, NULL, Q, W, NULL) & ~WR_INFO_NOT_PASSIVE) == WR_OK;
     for (n = nsteps - nb * P; ok && n < nsteps; n++)
         for (i = 0; i < 2; i++) {
             qmean[i] += Q[n * 2 + i] / (nb * P);
@@ -645,7 +646,7 @@ static void bogie_vehicle(void)
               ok ? q[1] : 0, (2 * mw + mb) * G);
     nsteps = 20 * P;
     Q = malloc(sizeof(double) * 2 * nsteps);
-    ok = ok && wr_train_run(tr, (size_t)nsteps, NULL, Q, NULL, NULL) == WR_OK;
+    ok = ok && (wr_train_run(tr, (size_t)nsteps, NULL, Q, NULL, NULL) & ~WR_INFO_NOT_PASSIVE) == WR_OK;
     for (n = nsteps - 10 * P; ok && n < nsteps; n++)
         for (i = 0; i < 2; i++)
             mean[i] += Q[2 * n + i] / (10 * P);

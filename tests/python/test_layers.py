@@ -18,7 +18,7 @@ PKG = os.path.dirname(wheelrail.__file__)
 LAYERS = [
     ("binding", ["_wr", "errors", "memory", "_native", "checks", "atomicfile", "defaults"]),
     ("model", ["track", "params", "vehicle"]),
-    ("solvers", ["spectra", "roughness", "defects", "green", "impacts", "contact", "finite", "decay",
+    ("solvers", ["stability", "spectra", "roughness", "defects", "green", "impacts", "contact", "finite", "decay",
                  "critical", "features", "quantities", "impactref", "multiwheel_linear", "train"]),
     ("files", ["trackfile", "finitefile", "fitdata", "fitfiles", "defectfile", "vehiclefile"]),
     ("studies", ["sweep", "evaluation", "sensitivity", "sensitivity_plot", "calibrate",

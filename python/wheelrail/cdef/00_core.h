@@ -6,6 +6,8 @@ typedef enum wr_status {
     WR_OK = ...,
     WR_INFO_CONTACT_LOST = ...,
     WR_INFO_NEAR_CRITICAL = ...,
+    WR_INFO_NOT_PASSIVE = ...,
+    WR_INFO_SELF_EXCITED = ...,
     WR_EINVAL = ...,
     WR_ENOMEM = ...,
     WR_ESINGULAR = ...,

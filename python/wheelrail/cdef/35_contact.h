@@ -22,3 +22,12 @@ int wr_contact_run(wr_contact *c, size_t n, const double *r, double *force, doub
                    double *wheel);
 size_t wr_contact_steps(const wr_contact *c);
 size_t wr_contact_lost_steps(const wr_contact *c);
+typedef struct wr_passivity {
+    double margin;
+    double frequency;
+    double relative;
+    double band;
+} wr_passivity;
+static const double WR_PASSIVITY_TOLERANCE;
+int wr_contact_flags(const wr_contact *c);
+int wr_contact_passivity(const wr_contact *c, wr_passivity *out);

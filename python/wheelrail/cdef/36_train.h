@@ -50,3 +50,8 @@ int wr_train_run(wr_train *t, size_t n, const double *r, double *force, double *
 size_t wr_train_steps(const wr_train *t);
 size_t wr_train_lost_steps(const wr_train *t, int i);
 int wr_train_vehicle_state(const wr_train *t, double *x, double *v);
+int wr_passivity_margin(int wheels, size_t count, const double *A, double *margin,
+                        wr_error *err);
+int wr_kernel_set_passivity(const wr_kernel_set *set, wr_passivity *out, wr_error *err);
+int wr_train_flags(const wr_train *t);
+int wr_train_passivity(const wr_train *t, wr_passivity *out);
