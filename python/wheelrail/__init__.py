@@ -33,6 +33,8 @@ from .train import KernelSet, TrainResult
 from . import train
 from .features import receptance_features
 from .sensitivity import Sensitivity, sensitivity
+from .damping_fit import DampingFit, fit_damping
+from .errors import NotPassiveWarning, SelfExcitedWarning, StabilityWarning
 from .calibrate import (DecayRateData, FeatureData, FitResult, FitWarning, IdentifiabilityWarning,
                         ReceptanceData, fit_track)
 
@@ -50,7 +52,8 @@ __all__ = [
     "DecayRate", "Propagation", "iso3095_decay_limit", "decay", "atomicfile",
     "checks", "memory", "memory_limit", "set_memory_limit",
     "Case", "CaseResult", "Excitation", "TrackSpec", "sweep",
-    "receptance_features", "Sensitivity", "sensitivity",
+    "receptance_features", "Sensitivity", "sensitivity", "DampingFit", "fit_damping",
+    "StabilityWarning", "NotPassiveWarning", "SelfExcitedWarning",
     "fit_track", "FitResult", "ReceptanceData", "DecayRateData", "FeatureData",
     "FitWarning", "IdentifiabilityWarning",
     "WrError", "WrValueError", "WrMemoryError", "WrSingularError", "WrRuntimeError", "WrIOError",

@@ -21,13 +21,13 @@ LAYERS = [
     ("solvers", ["stability", "spectra", "roughness", "defects", "green", "impacts", "contact", "finite", "decay",
                  "critical", "features", "quantities", "impactref", "multiwheel_linear", "train"]),
     ("files", ["trackfile", "finitefile", "fitdata", "fitfiles", "defectfile", "vehiclefile"]),
-    ("studies", ["sweep", "evaluation", "sensitivity", "sensitivity_plot", "calibrate",
+    ("studies", ["damping_fit", "sweep", "evaluation", "sensitivity", "sensitivity_plot", "calibrate",
                  "calibrate_plot"]),
     ("facade", ["facade", "__init__"]),
     ("command line", ["cli.common", "cli.finite_options", "cli.defect_options", "cli.vehicle_options",
                       "cli.cmd_decay_rate", "cli.cmd_green",
                       "cli.cmd_receptance", "cli.cmd_report", "cli.cmd_roughness", "cli.cmd_run",
-                      "cli.cmd_fit", "cli.cmd_sensitivity",
+                      "cli.cmd_fit", "cli.cmd_fit_damping", "cli.cmd_sensitivity",
                       "cli.__init__", "cli.__main__"]),
 ]
 LAYER = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
