@@ -53,6 +53,14 @@ SECTIONS = (
      "which changes the band spectra under the leading and trailing wheels and the dampers' "
      "benefit where the track's waves travel from one wheel to the next with little decay."),
 )
+SECTIONS += (
+    ("causal", "The publication under a causal law", False,
+     "Each of Table 1's tracks beside its causal twin, every hysteretic spring replaced by a "
+     "causal, passive law of the same loss factor (wr.Track.paper(..., damping=\"causal\")): the "
+     "checks and runs of the sections above repeated on both laws, and which of the "
+     "publication's conclusions hold on the twin. The sections above stay on the publication's "
+     "law."),
+)
 SECTION_IDS = tuple(s[0] for s in SECTIONS)
 
 
