@@ -58,3 +58,20 @@ def test_a_single_wheel_on_the_publications_track_is_passive_and_quiet():
                           memory=0.05, f_max=10000.0)
     s = res.summary()
     assert res.passivity.passive and not s["not_passive"] and s["warnings"] == []
+
+
+# 1-4 wheels, spacings 0.6-20 m (the two bogies: 2.5 m, centres 19 m apart)
+WHEELS = [[0.0], [0.0, 0.6], [0.0, 2.5], [0.0, 20.0], [0.0, 2.5, 19.0, 21.5]]
+
+
+@pytest.mark.parametrize("pad,dampers", [("soft", False), ("stiff", True)])
+def test_the_causal_twins_tables_are_passive_for_one_to_four_wheels(pad, dampers):
+    """Relative margin <= WR_PASSIVITY_TOLERANCE (1e-6, the lag cut's
+    reach) for every set on the twin; measured -7e-4 .. -8e-3 (soft)."""
+    twin = wr.Track.paper(pad, 0.544, dampers, damping="causal")
+    for offsets in WHEELS:
+        p = KernelSet(twin, offsets, **OPTS).passivity()
+        assert p.passive and p.relative < 0, (offsets, p)
+    # the hysteretic law's pair on the soft pads is not (measured +3.1e-3)
+    if pad == "soft":
+        assert not KernelSet(wr.Track.paper(pad, 0.544), [0.0, 2.5], **OPTS).passivity().passive
