@@ -10,7 +10,7 @@ import warnings
 import numpy as np
 
 import wheelrail as wr
-from wheelrail.train import simulate as simulate_train
+from wheelrail.train import KernelSet, simulate as simulate_train
 from wheelrail.vehicle import Vehicle
 
 from ..registry import figure
@@ -50,29 +50,38 @@ def _retransform_error(track, s, f):
     return np.abs(g.retransform(f) / track.receptance(track.bay / 2, track.bay / 2, f) - 1)
 
 
-def _run(track, s, rough, length, speed=None):
-    speed = s.speed if speed is None else speed
-    return wr.simulate(track, speed=speed, roughness=rough, length=length,
-                       step=_step(s, track.bay), memory=s.memory, f_max=s.f_max)
+def _kernel(track, s):
+    return wr.kernel(track, speed=s.speed, step=_step(s, track.bay), memory=s.memory,
+                     f_max=s.f_max)
 
 
-def _attenuation(s, pad, bay, law, rough):
-    """Third-octave contact-force attenuation by the dampers (dB), one seed."""
-    runs = [_run(_track(pad, bay, d, law), s, rough, s.rough_length) for d in (False, True)]
+def _run(track, kernel, rough, length):
+    return wr.simulate(track, speed=kernel.speed, roughness=rough, length=length, kernel=kernel)
+
+
+def _attenuation(s, pad, bay, law, rough, kernel):
+    """Third-octave contact-force attenuation by the dampers (dB), one seed;
+    kernel: the track's without dampers."""
+    t = _track(pad, bay, True, law)
+    runs = [_run(_track(pad, bay, False, law), kernel, rough, s.rough_length),
+            _run(t, _kernel(t, s), rough, s.rough_length)]
     fc, A = wr.damper_attenuation(runs[0], runs[1], "contact_force", skip=s.skip)
     return fc, A, runs[0]
 
 
 def _bogie(s, law):
-    """(std of the pair's forces / the single wheel's, steps without contact)
-    for two rigid wheels BOGIE m apart on the soft pads at BOGIE_SPEED."""
+    """(std of the pair's forces / the single wheel's, steps without contact,
+    passivity, steps) for two rigid wheels BOGIE m apart on the soft pads at
+    BOGIE_SPEED; the single wheel runs on the pair's self table."""
     track = _track("soft", 0.544, False, law)
-    kw = dict(speed=BOGIE_SPEED, length=s.rough_length, step=0.004, memory=s.memory,
-              f_max=min(s.f_max, BOGIE_SPEED / 0.004))
+    ks = KernelSet(track, [0.0, BOGIE], speed=BOGIE_SPEED, step=0.004, memory=s.memory,
+                   f_max=min(s.f_max, BOGIE_SPEED / 0.004))
+    alone = KernelSet.from_tables({(0, 0): ks.table(0, 0)}, [0.0], ks.dt, ks.step)
+    kw = dict(speed=BOGIE_SPEED, length=s.rough_length)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", wr.StabilityWarning)  # its flags are shown in the table
-        one = simulate_train(track, Vehicle.wheels([0.0]), **kw)
-        two = simulate_train(track, Vehicle.wheels([0.0, BOGIE]), **kw)
+        two = simulate_train(track, Vehicle.wheels([0.0, BOGIE]), kernel_set=ks, **kw)
+        one = simulate_train(track, Vehicle.wheels([0.0]), kernel_set=alone, **kw)
     n = int(round(min(10.0, s.rough_length / 3) / one.step))
     ratio = float(two.contact_force[-n:].std(axis=0).max() / one.contact_force[-n:, 0].std())
     return ratio, int(two.lost_contact_steps.sum()), two.passivity, two.t.size
@@ -97,7 +106,8 @@ def _compute(ctx):
             d["G"][(law, pad)] = t.receptance(0.272, 0.272, f)
             d["static"][(law, pad)] = _static(t, s)
             d["err"][(law, pad)] = _retransform_error(t, s, f)
-            smooth = _run(t, s, None, s.smooth_bays * 0.544)
+            k = _kernel(t, s)
+            smooth = _run(t, k, None, s.smooth_bays * 0.544)
             fh, C = smooth.harmonics("contact_force", count=3, bays=s.steady_bays)
             last = s.steady_bays * int(round(t.bay / smooth.step))   # whole bays
             d["harm"][(law, pad)] = (float(np.abs(C[1])), float(np.abs(C[2])),
@@ -105,7 +115,8 @@ def _compute(ctx):
             for bay in (0.544, 0.594):
                 if pad == "soft" and bay == 0.594:
                     continue
-                fc, A, r0 = _attenuation(s, pad, bay, law, rough)
+                kb = k if bay == 0.544 else _kernel(_track(pad, bay, False, law), s)
+                fc, A, r0 = _attenuation(s, pad, bay, law, rough, kb)
                 d["att"][(law, pad, bay)] = (fc, A)
                 if bay == 0.544:
                     w = r0.steady(s.skip)
@@ -160,7 +171,7 @@ def fig_causal(ctx, spec=None):
             ax[0].loglog(f, np.abs(d["G"][(law, pad)]), lw=lw, label=f"{pad}, {law}", **STYLE[law])
             ax[1].loglog(f, np.maximum(d["err"][(law, pad)], 1e-6), lw=lw, **STYLE[law])
         fc, A = d["att"][(law, "stiff", 0.544)]
-        ax[2].semilogx(fc, A, marker="o", ms=3, label=f"stiff 0.544 m, {law}", **STYLE[law])
+        ax[2].semilogx(fc, A, marker="o", ms=3, lw=1.2, label=f"stiff 0.544 m, {law}", **STYLE[law])
         fc, A = d["att"][(law, "soft", 0.544)]
         ax[2].semilogx(fc, A, marker="s", ms=3, lw=0.8, label=f"soft 0.544 m, {law}", **STYLE[law])
     ax[0].set(xlabel="frequency (Hz)", ylabel="|G| mid-span (m/N)")
@@ -211,7 +222,7 @@ def fig_causal(ctx, spec=None):
                f"({bh[0]:.0f}x hysteretic), and {sum(ok)} of the {len(ok)} damper conclusions "
                "checked here hold.")
     caption = ("Each of Table 1's tracks beside its causal twin (dashed grey: the publication's "
-               "hysteretic law; red: the constant-loss prony twin). (a) The mid-span receptance "
+               "hysteretic law; solid: the constant-loss prony twin; thick: stiff pads, thin: soft). (a) The mid-span receptance "
                "(Figure 5's view): the twin matches near the reference frequency and stiffens "
                "with frequency, as a causal law with a near-constant loss must. (b) The Figure 7 "
                "check: the Green's function's re-transform against the receptance. (c) The "
