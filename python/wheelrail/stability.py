@@ -52,7 +52,8 @@ def margin(A) -> np.ndarray:
     buf = np.ascontiguousarray(a).view(np.float64)
     out = np.empty(a.shape[0])
     err = new_error()
-    check_error(lib.wr_passivity_margin(a.shape[1], a.shape[0], dptr(buf), dptr_out(out), err), err)
+    status = lib.wr_passivity_margin(a.shape[1], a.shape[0], dptr(buf), dptr_out(out), err)
+    check_error(status, err)
     return out
 
 
@@ -63,7 +64,8 @@ def messages(flags: int, passivity: Passivity | None, lost_steps) -> list:
         out.append(f"kernel tables not passive: margin {passivity.margin:.3g} m/N "
                    f"({passivity.relative:+.2g} of the largest |A_ii|) at "
                    f"{passivity.frequency:.1f} Hz; the run may grow without excitation "
-                   "(a causal damping law, e.g. wr.Track.paper(..., damping=\"causal\"), is passive)")
+                   "(a causal damping law, e.g. wr.Track.paper(..., damping=\"causal\"), "
+                   "is passive)")
     if flags & lib.WR_INFO_SELF_EXCITED:
         lost = [int(n) for n in np.atleast_1d(lost_steps)]
         out.append(f"contact lost on a smooth rail from a static start ({sum(lost)} steps without "

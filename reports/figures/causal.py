@@ -140,7 +140,8 @@ def _conclusions(d):
     rows.append(["1. damper band (contact force, stiff / soft, 0.544 m)",
                  *pair(lambda L: f"{nom(edges[L][0]):g}–{nom(edges[L][1]):g} / "
                                  f"{nom(soft[L][0]):g}–{nom(soft[L][1]):g} Hz")])
-    rows.append(["2. stiff pads: largest reduction", *pair(lambda L: f"{peak[(L, 'stiff', 0.544)]:.2f} dB")])
+    rows.append(["2. stiff pads: largest reduction",
+                 *pair(lambda L: f"{peak[(L, 'stiff', 0.544)]:.2f} dB")])
     rows.append(["3. soft pads: largest reduction (over the stiff pads')",
                  *pair(lambda L: f"{peak[(L, 'soft', 0.544)]:.2f} dB "
                                  f"({peak[(L, 'soft', 0.544)] / peak[(L, 'stiff', 0.544)]:.2f})")])
@@ -222,7 +223,8 @@ def fig_causal(ctx, spec=None):
                f"({bh[0]:.0f}x hysteretic), and {sum(ok)} of the {len(ok)} damper conclusions "
                "checked here hold.")
     caption = ("Each of Table 1's tracks beside its causal twin (dashed grey: the publication's "
-               "hysteretic law; solid: the constant-loss prony twin; thick: stiff pads, thin: soft). (a) The mid-span receptance "
+               "hysteretic law; solid: the constant-loss prony twin; thick: stiff pads, thin: "
+               "soft). (a) The mid-span receptance "
                "(Figure 5's view): the twin matches near the reference frequency and stiffens "
                "with frequency, as a causal law with a near-constant loss must. (b) The Figure 7 "
                "check: the Green's function's re-transform against the receptance. (c) The "

@@ -81,8 +81,8 @@ def test_the_command_line_writes_keys_a_track_file_reads(tmp_path, cli, cli_refu
     tau = prony_times(F, 3)
     K = noisy(Law.prony([3e7, 5e7, 2e7], tau).stiffness(1e8, F), 1)
     csv = tmp_path / "meas.csv"
-    csv.write_text("f_hz,k_real,k_imag\n" + "".join(f"{float(f)!r},{float(k.real)!r},{float(k.imag)!r}\n"
-                                                     for f, k in zip(F, K)))
+    rows = "".join(f"{float(f)!r},{float(k.real)!r},{float(k.imag)!r}\n" for f, k in zip(F, K))
+    csv.write_text("f_hz,k_real,k_imag\n" + rows)
     out = tmp_path / "law.toml"
     run = cli("fit-damping", csv, "--branches", 3, "-o", out)
     assert run.returncode == 0, run.stderr
