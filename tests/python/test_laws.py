@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import wheelrail as wr
-from wheelrail.laws import Law
+from wheelrail import Law
 
 F = np.geomspace(1.0, 5000.0, 50)
 
@@ -206,10 +206,11 @@ def test_calibration_recovers_the_parameters_of_causal_laws():
     g = true.receptance(0.272, 0.272, f) * np.exp(0.02 * (rng.standard_normal(f.size)
                                                          + 1j * rng.standard_normal(f.size)))
     from wheelrail import params as P
-    names = ["sleeper.k_pad", "sleeper.tau_pad", "sleeper.k_ballast"]
-    start = P.apply(true, [(P.parse(n, true), s) for n, s in zip(names, (1.3, 0.7, 0.8))])[0]
+    # (k_pad scales the whole pad law; tau_pad with it is nearly degenerate)
+    names = ["sleeper.k_pad", "sleeper.alpha_pad", "sleeper.k_ballast"]
+    start = P.apply(true, [(P.parse(n, true), s) for n, s in zip(names, (1.3, 0.9, 0.8))])[0]
     fit = wr.fit_track(start, wr.ReceptanceData(f, g, x=0.272), names)
-    want = np.array([2e8, 2e-4, true.attachments[0].get("k_ballast")])
+    want = np.array([2e8, 0.5, true.attachments[0].get("k_ballast")])
     assert fit.success and np.all(np.abs((fit.values - want) / fit.sigma) < 3.0)
 
 
@@ -222,3 +223,16 @@ def test_the_finite_track_agrees_with_the_periodic_solver_under_every_law():
     f = np.geomspace(20, 5000, 12)
     g, gp = fin.receptance(x, 4 * 0.544, f), t.receptance(x, 4 * 0.544, f)
     assert np.max(np.abs(g - gp) / np.abs(gp)) < 1e-9
+
+
+def test_the_rail_takes_prony_and_zener_laws_but_not_a_viscous_one():
+    base = wr.Track.paper("stiff", 0.544)
+    z = wr.Rail(law=Law.zener(2.2e11, 1e-5, 0.3))
+    t = wr.Track(z, base.bay, base.attachments)
+    # G follows E: the rail's loss at 1 kHz is the zener law's
+    assert np.isfinite(t.receptance(0.1, 0.2, 1000.0))
+    assert t.critical_speed() > 0
+    with pytest.raises(wr.WrValueError, match=r"rail.law.type = 1 \(viscous\)"):
+        wr.Track(wr.Rail(law=Law.viscous(1.0)), base.bay, base.attachments)
+    with pytest.raises(wr.WrValueError, match=r"rail.law.k_inf = 1e\+11 N/m: must be >="):
+        wr.Track(wr.Rail(law=Law.zener(1e11, 1e-5, 0.3)), base.bay, base.attachments)
