@@ -85,8 +85,8 @@ def test_every_expected_figure_is_present_and_decodes_as_png(report, root):
     figs = figures_of(report[0])
     want = expected_figures(root)
     # 20: the fitted variant, 21: the alternative readings, 22-25: discrete defects,
-    # 26-29: several wheels
-    assert set(want) == {str(n) for n in range(3, 30)} | {"D1", "D2"}
+    # 26-29: several wheels, C1: the publication under a causal law
+    assert set(want) == {str(n) for n in range(3, 30)} | {"D1", "D2", "C1"}
     missing = [n for n in want if n not in figs]
     assert not missing, f"figures missing from the report: {missing}"
     for n in want:
