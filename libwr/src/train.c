@@ -357,6 +357,12 @@ wr_train *wr_train_create_model(const wr_kernel_set *set, wr_vehicle_model *mode
         wr_train_destroy(t);
         return NULL;
     }
+    if (wr_kernel_set_passivity(set, &t->pas, err)) {
+        wr_train_destroy(t);
+        return NULL;
+    }
+    if (t->pas.relative > WR_PASSIVITY_TOLERANCE)
+        t->info |= WR_INFO_NOT_PASSIVE;
     wr__err(err, WR_OK, "%s", "");
     return t;
 }
@@ -372,7 +378,18 @@ wr_train *wr_train_create(const wr_kernel_set *set, const wr_vehicle_config *veh
 
 void wr__train_set_info(wr_train *t, double v_cr, double V)
 {
-    t->info = (v_cr > 0 && V >= WR_CRITICAL_RATIO * v_cr) ? WR_INFO_NEAR_CRITICAL : 0;
+    t->info = (t->info & ~WR_INFO_NEAR_CRITICAL) |
+              ((v_cr > 0 && V >= WR_CRITICAL_RATIO * v_cr) ? WR_INFO_NEAR_CRITICAL : 0);
+}
+
+int wr_train_flags(const wr_train *t) { return t ? t->seen | t->info : 0; }
+
+int wr_train_passivity(const wr_train *t, wr_passivity *out)
+{
+    if (!t || !out)
+        return WR_EINVAL;
+    *out = t->pas;
+    return WR_OK;
 }
 
 const char *wr_train_errmsg(const wr_train *t) { return t ? t->errmsg : ""; }
@@ -528,7 +545,7 @@ static int commit(wr_train *t, double *out)
 
 int wr_train_step(wr_train *t, const double *r, double *out)
 {
-    int p, st;
+    int p, st, i;
     const double *k0;
     if (!t)
         return WR_EINVAL;
@@ -541,7 +558,14 @@ int wr_train_step(wr_train *t, const double *r, double *out)
     st = t->steps == 0 ? first_step(t, r, k0) : next_step(t, r, k0);
     if (st < 0 || (st = check_overflow(t, r, st)))
         return st;
-    return commit(t, out) | t->info;
+    st = commit(t, out);
+    for (i = 0; r && i < t->N; i++)
+        t->excited |= r[i] != 0;
+    /* contact lost although nothing but the model excited the wheels */
+    if (st && !t->excited && t->start == WR_START_STATIC)
+        st |= WR_INFO_SELF_EXCITED;
+    t->seen |= st;
+    return st | t->info;
 }
 
 int wr_train_run(wr_train *t, size_t n, const double *r, double *force, double *rail, double *wheel)

@@ -47,7 +47,9 @@ struct wr_train {
     double *Q0;         /* [N] static loads */
     double *delta;      /* [N] last compressions */
     size_t steps, *lost;
-    int info;
+    int info;           /* flags of every step: near critical, not passive */
+    int seen, excited;  /* flags returned so far; 1 once any roughness was nonzero */
+    wr_passivity pas;   /* the tables' passivity (passivity.c) */
     wr_vehicle_model veh; /* owned */
     train_tables tab;
     train_history hist;

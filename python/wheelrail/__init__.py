@@ -37,6 +37,8 @@ from .train import KernelSet, TrainResult
 from . import train
 from .features import receptance_features
 from .sensitivity import Sensitivity, sensitivity
+from .damping_fit import DampingFit, fit_damping
+from .errors import NotPassiveWarning, SelfExcitedWarning, StabilityWarning
 from .calibrate import (DecayRateData, FeatureData, FitResult, FitWarning, IdentifiabilityWarning,
                         ReceptanceData, fit_track)
 from .noise import NoiseResult, NoiseSettings, WheelModel, rolling_noise
@@ -59,7 +61,8 @@ __all__ = [
     "DecayRate", "Propagation", "iso3095_decay_limit", "decay", "atomicfile",
     "checks", "memory", "memory_limit", "set_memory_limit",
     "Case", "CaseFailure", "CaseResult", "Excitation", "SweepError", "TrackSpec", "sweep",
-    "receptance_features", "Sensitivity", "sensitivity",
+    "receptance_features", "Sensitivity", "sensitivity", "DampingFit", "fit_damping",
+    "StabilityWarning", "NotPassiveWarning", "SelfExcitedWarning",
     "fit_track", "FitResult", "ReceptanceData", "DecayRateData", "FeatureData",
     "FitWarning", "IdentifiabilityWarning",
     "rolling_noise", "NoiseResult", "NoiseSettings", "WheelModel", "RoughnessSpectrum", "NoiseCase",

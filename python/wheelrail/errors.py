@@ -41,3 +41,18 @@ class ShortMemoryWarning(WrWarning):
     """A kernel's memory is too short: its static sum (the moving static
     deflection per newton) falls well short of the static receptance G(0),
     so the rail forgets loads it still carries and the run is wrong."""
+
+
+class StabilityWarning(WrWarning):
+    """A run whose result may be the model's own instability, not physics
+    (wr_train.h, "Passivity"); the run's summary() says the same."""
+
+
+class NotPassiveWarning(StabilityWarning):
+    """The run's kernel tables can feed energy into the wheels' loop
+    (WR_INFO_NOT_PASSIVE): their passivity margin is positive."""
+
+
+class SelfExcitedWarning(StabilityWarning):
+    """Contact was lost on a smooth rail from a static start
+    (WR_INFO_SELF_EXCITED): nothing but the model excited it."""

@@ -18,18 +18,18 @@ PKG = os.path.dirname(wheelrail.__file__)
 LAYERS = [
     ("binding", ["_wr", "errors", "memory", "_native", "checks", "atomicfile", "inputfile", "defaults"]),
     ("model", ["laws", "track", "params", "vehicle", "sourcekinds"]),
-    ("solvers", ["spectra", "roughness", "defects", "green", "impacts", "contact", "finite", "decay",
-                 "critical", "features", "quantities", "impactref", "multiwheel_linear", "train",
+    ("solvers", ["stability", "spectra", "roughness", "defects", "green", "impacts", "contact", "finite",
+                 "decay", "critical", "features", "quantities", "impactref", "multiwheel_linear", "train",
                  "radiation", "contact_filter", "roughness_spectra", "noise"]),
     ("files", ["trackfile", "finitefile", "fitdata", "fitfiles", "defectfile", "vehiclefile",
                "cnossos"]),
-    ("studies", ["sweep", "evaluation", "sensitivity", "sensitivity_plot", "calibrate",
+    ("studies", ["damping_fit", "sweep", "evaluation", "sensitivity", "sensitivity_plot", "calibrate",
                  "calibrate_plot", "noise_sweep", "noise_plot"]),
     ("facade", ["facade", "__init__"]),
     ("command line", ["cli.common", "cli.finite_options", "cli.defect_options", "cli.vehicle_options",
                       "cli.cmd_decay_rate", "cli.cmd_green",
                       "cli.cmd_receptance", "cli.cmd_report", "cli.cmd_roughness", "cli.cmd_run",
-                      "cli.cmd_fit", "cli.cmd_sensitivity", "cli.cmd_noise",
+                      "cli.cmd_fit", "cli.cmd_fit_damping", "cli.cmd_sensitivity", "cli.cmd_noise",
                       "cli.__init__", "cli.__main__"]),
 ]
 LAYER = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
