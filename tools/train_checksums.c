@@ -118,6 +118,9 @@ static void multi(const char *name, const wr_kernel_set *s, const wr_vehicle_con
     st = wr_train_run(t, NS, r, Q, Q + NS * N, Q + 2 * NS * N);
     wr_train_static_loads(t, Q0);
     wr_train_vehicle_state(t, x, NULL);
+    /* only the flags of the step itself: the stability diagnoses (not
+     * passive, self-excited) say something about the tables, not the run */
+    st &= WR_INFO_CONTACT_LOST | WR_INFO_NEAR_CRITICAL;
     h = fnv(h, &st, sizeof st);
     h = fnv(h, Q, sizeof(double) * NS * N * 3);
     h = fnv(h, Q0, sizeof(double) * N);
