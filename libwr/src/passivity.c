@@ -30,7 +30,6 @@
 #include "wr_internal.h"
 
 #define MAX_WHEELS 64      /* a Jacobi sweep is N^3: beyond this, a vehicle is not a wheel set */
-#define JACOBI_SWEEPS 60   /* cyclic Jacobi converges quadratically: 10 sweeps are plenty */
 #define OVERSAMPLE 4       /* FFT length >= OVERSAMPLE x the longest lag */
 #define WR_PASSIVITY_F_LOW 20.0 /* Hz, the bottom of the band scanned (see above) */
 
@@ -68,43 +67,12 @@ static void fft(double *re, double *im, size_t n, const double *cw, const double
     }
 }
 
-/* Largest eigenvalue of the real symmetric n x n matrix S (destroyed), by
- * cyclic Jacobi rotations until the off-diagonal part is below 1e-15 of
- * the Frobenius norm (the eigenvalues then to ~1e-15 of it). */
+/* Largest eigenvalue of the real symmetric n x n matrix S (destroyed). */
 static double max_eigenvalue(double *S, int n)
 {
-    int sweep, p, q, k;
-    double norm = 0, best;
-    for (k = 0; k < n * n; k++)
-        norm += S[k] * S[k];
-    for (sweep = 0; sweep < JACOBI_SWEEPS; sweep++) {
-        double off = 0;
-        for (p = 0; p < n; p++)
-            for (q = p + 1; q < n; q++)
-                off += 2 * S[p * n + q] * S[p * n + q];
-        if (off <= 1e-30 * norm)
-            break;
-        for (p = 0; p < n; p++)
-            for (q = p + 1; q < n; q++) {
-                double apq = S[p * n + q], theta, t, c, s;
-                if (apq == 0)
-                    continue;
-                theta = (S[q * n + q] - S[p * n + p]) / (2 * apq);
-                t = (theta >= 0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1));
-                c = 1 / sqrt(t * t + 1);
-                s = t * c;
-                for (k = 0; k < n; k++) { /* columns p, q */
-                    double akp = S[k * n + p], akq = S[k * n + q];
-                    S[k * n + p] = c * akp - s * akq;
-                    S[k * n + q] = s * akp + c * akq;
-                }
-                for (k = 0; k < n; k++) { /* rows p, q */
-                    double apk = S[p * n + k], aqk = S[q * n + k];
-                    S[p * n + k] = c * apk - s * aqk;
-                    S[q * n + k] = s * apk + c * aqk;
-                }
-            }
-    }
+    double best;
+    int k;
+    wr__sym_eigenvalues(S, n);
     for (best = S[0], k = 1; k < n; k++)
         best = fmax(best, S[k * n + k]);
     return best;

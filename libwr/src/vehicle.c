@@ -45,44 +45,14 @@ int wr__pos_def(const double *X, int n, double *a)
     return 1;
 }
 
-/* Smallest and largest eigenvalue of the symmetric n x n matrix X by cyclic
- * Jacobi rotations (a is n x n scratch): accurate to rounding times the
- * largest |eigenvalue|, enough to tell a negative mode from a zero one. */
+/* Smallest and largest eigenvalue of the symmetric n x n matrix X (a is
+ * n x n scratch): accurate to rounding times the largest |eigenvalue|,
+ * enough to tell a negative mode from a zero one. */
 static void sym_extremes(const double *X, int n, double *a, double *lo, double *hi)
 {
-    int sweep, p, q, k;
+    int p;
     memcpy(a, X, sizeof(double) * n * n);
-    for (sweep = 0; sweep < 60; sweep++) {
-        double off = 0, diag = 0;
-        for (p = 0; p < n; p++)
-            for (q = 0; q < n; q++)
-                if (p != q)
-                    off += a[p * n + q] * a[p * n + q];
-                else
-                    diag += a[p * n + p] * a[p * n + p];
-        if (!(off > 1e-30 * diag))
-            break;
-        for (p = 0; p < n; p++)
-            for (q = p + 1; q < n; q++) {
-                double apq = a[p * n + q], th, tt, c, s;
-                if (apq == 0)
-                    continue;
-                th = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
-                tt = (th >= 0 ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1.0));
-                c = 1.0 / sqrt(tt * tt + 1.0);
-                s = tt * c;
-                for (k = 0; k < n; k++) { /* columns p, q */
-                    double akp = a[k * n + p], akq = a[k * n + q];
-                    a[k * n + p] = c * akp - s * akq;
-                    a[k * n + q] = s * akp + c * akq;
-                }
-                for (k = 0; k < n; k++) { /* rows p, q */
-                    double apk = a[p * n + k], aqk = a[q * n + k];
-                    a[p * n + k] = c * apk - s * aqk;
-                    a[q * n + k] = s * apk + c * aqk;
-                }
-            }
-    }
+    wr__sym_eigenvalues(a, n);
     *lo = *hi = a[0];
     for (p = 1; p < n; p++) {
         *lo = fmin(*lo, a[p * n + p]);

@@ -63,6 +63,10 @@ double wr__law_instant(const wr_law *law, double k);
 /* The rail of a loss-free twin: loss factor eta, and a causal law keeps
  * only its storage modulus Re E(omega) (with loss eta). */
 void wr__rail_make_lossless(wr_rail *r, double eta);
+
+/* The eigenvalues of the real symmetric n x n matrix a, left on its
+ * diagonal (a is overwritten; symeig.c, cyclic Jacobi). */
+void wr__sym_eigenvalues(double *a, int n);
 /* The rail's complex EI and kGS at omega under its law. */
 void wr__rail_moduli(const wr_rail *r, double omega, wr_cplx *EI, wr_cplx *kGS);
 

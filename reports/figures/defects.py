@@ -1,4 +1,4 @@
-"""The defects section (issue 16): impact forces from wheel flats and dipped
+"""The defects section: impact forces from wheel flats and dipped
 joints on the stiff-pad track (bay 0.544 m), and their checks.
 
 Figure 25 validates the time-domain model on discrete defects: a shallow

@@ -1,4 +1,4 @@
-"""Why our numbers differ from the publication's (issue 15): is there a
+"""Why our numbers differ from the publication's: is there a
 physically plausible sleeper/ballast/pad parameter set that reproduces the
 publication's stated receptance features, and does it then also reproduce
 its steady-state harmonics while keeping the means?

@@ -1,4 +1,4 @@
-"""Figures 26-29: several wheels on one rail (issue 17).  One wheel, a
+"""Figures 26-29: several wheels on one rail.  One wheel, a
 two-axle bogie and two bogies under a car body, stiff and soft pads, at the
 main speed on the random roughness: band spectra under the leading and
 trailing wheels, the interaction effect per band (time domain beside the

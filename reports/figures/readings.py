@@ -1,4 +1,4 @@
-"""Alternative readings of the model (issue 15): could the publication have
+"""Alternative readings of the model: could the publication have
 meant something else by its support model, such that its steady-state
 harmonics follow from Table 1 while its means stay?
 
