@@ -238,7 +238,8 @@ typedef struct wr_roughness_sampler wr_roughness_sampler;
  *  convolution kernel.  r must outlive the sampler.  Planning is serialised
  *  by libwr's internal FFTW lock (see the top of this header).
  *  @return the sampler or NULL with *err filled: WR_EINVAL (step not
- *  positive and finite, L / step >= 2^52, block > 2^26), WR_ENOMEM. */
+ *  positive and finite or longer than the period L, L / step >= 2^52,
+ *  block > 2^26), WR_ENOMEM. */
 WR_API wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r,
                                                          const wr_roughness_sampler_config *cfg,
                                                          wr_error *err);

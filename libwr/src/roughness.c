@@ -531,6 +531,13 @@ wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r, const w
         wr__err(err, WR_EINVAL, "step = %g m: must be positive and finite", cfg->step);
         return NULL;
     }
+    /* A step beyond the period L of the synthesised profile samples it at
+     * points that repeat nothing of its shape: a unit typed wrong, not a grid. */
+    if (cfg->step > r->L) {
+        wr__err(err, WR_EINVAL, "step = %g m: longer than the roughness period L = %g m",
+                cfg->step, r->L);
+        return NULL;
+    }
     ratio = r->L / cfg->step;
     if (!(ratio < 4503599627370496.0)) { /* 2^52 */
         wr__err(err, WR_EINVAL, "step = %g m: L / step = %g samples per period is too many",

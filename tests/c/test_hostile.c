@@ -420,11 +420,9 @@ TRY_CREATE(try_profile, wr_profile, wr_profile_create(rough, cfg, &e_), wr_profi
 
 static void profile_fields(void)
 {
-    /* step: a sampling step longer than the roughness period (12.6 m
-     * here) samples nothing of it; accepted today (profile.c, not this
-     * module's: counted as known) */
+    /* step: at most the roughness period (12.6 m here) */
     static const field fs[] = {
-        {"step", offsetof(wr_profile_config, step), 0, 0, 4 * WRT_PI, 1, 0, 1},
+        {"step", offsetof(wr_profile_config, step), 0, 0, 4 * WRT_PI, 1, 0, 0},
     };
     wr_profile_config c;
     wr_roughness_config rc;
