@@ -163,10 +163,12 @@ def test_sweep_matches_direct_runs():
     import concurrent.futures as cf
     with cf.ThreadPoolExecutor(2) as ex:                         # another executor, other chunks
         pooled = wr.sweep(cases, executor=ex)
-    for c, r, q in zip(cases, res, pooled):
+    procs = wr.sweep(cases, workers=2)                           # a process pool
+    for c, r, q, p in zip(cases, res, pooled, procs):
         d = c.run()
         assert np.array_equal(r.lw_total, d.lw_total)
         assert np.array_equal(q.lh_track, d.lh_track)
+        assert np.array_equal(p.lw_total, d.lw_total)
 
 
 def test_cli_noise_writes_csv_png_and_json(cli, tmp_path):
