@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import io
 
 import numpy as np
 
-from . import checks
+from . import checks, inputfile
 from ._native import ffi, lib
 
 __all__ = ["RoughnessSpectrum", "total"]
@@ -57,8 +58,9 @@ class RoughnessSpectrum:
     @classmethod
     def from_csv(cls, path) -> "RoughnessSpectrum":
         """Columns wavelength_m (or wavelength_mm) and level_db, with a header."""
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = list(csv.DictReader(f))
+        text = inputfile.read_text(path, "roughness spectrum", inputfile.DATA_MAX,
+                                   inputfile.DATA_EXPANSION)
+        rows = list(csv.DictReader(io.StringIO(text, newline="")))
         if not rows:
             raise checks.invalid(f"{path}: no rows")
         keys = rows[0].keys()

@@ -224,6 +224,7 @@ def api_entries():
     ]
     entries += [Entry("api", label, fn, expect="accept") for label, fn in accept]
     entries += more_api_entries(track, res)
+    entries += newer_api_entries()
     return entries
 
 
@@ -269,6 +270,43 @@ def more_api_entries(track, res):
         E("vehicle default step at 1 m/s", lambda: wr.train.default_step(track, V.bogie(), 1.0),
           expect="accept", check=lambda s: abs(2.5 / s - round(2.5 / s)) < 1e-6 and
           abs(track.bay / s - round(track.bay / s)) < 1e-6),
+    ]
+
+
+def newer_api_entries():
+    """The surfaces added with the damping laws, the source table, the
+    vehicle interface and rolling noise."""
+    E = lambda label, fn, name="", **kw: Entry("api", label, fn, name, **kw)
+    f = np.geomspace(5.0, 2000.0, 20)
+    K = 1e8 * (1 + 0.3j) * np.ones_like(f)
+    rail = wr.Track.paper().rail
+
+    def spring(law):  # a track of one spring under `law`: laws are checked with the track
+        return wr.Track(rail, 0.6, [wr.Attachment.make("spring", 0.0, k=1e8, eta=0.0,
+                                                       laws={"": law})])
+    return [
+        E("Law.viscous(c = -1)", lambda: spring(wr.Law.viscous(-1.0)), "c"),
+        E("Law.prony(k = [-1])", lambda: spring(wr.Law.prony([-1.0], [1e-3])), "k"),
+        E("Law.prony(tau = [0])", lambda: spring(wr.Law.prony([1e7], [0.0])), "tau"),
+        E("Law.zener(alpha = 1.5)", lambda: spring(wr.Law.zener(2e8, 1e-3, 1.5)), "alpha"),
+        E("Law.zener(k_inf < k0)", lambda: spring(wr.Law.zener(5e7, 1e-3, 0.5)), "k_inf"),
+        E("Law.constant_loss(eta = nan)", lambda: wr.Law.constant_loss(1e8, np.nan), "eta"),
+        E("Law.constant_loss(band reversed)", lambda: wr.Law.constant_loss(
+            1e8, 0.3, band=(5000.0, 20.0)), "f_hi"),
+        E("Track.paper(damping = 'causual')", lambda: wr.Track.paper(damping="causual"),
+          "damping"),
+        E("fit_damping with a nan", lambda: wr.fit_damping(f, np.where(f > 100, K, np.nan)), "K"),
+        E("fit_damping with 2 points, 4 branches", lambda: wr.fit_damping(f[:2], K[:2]),
+          "f_hz"),
+        E("fit_damping law = 'maxwell'", lambda: wr.fit_damping(f, K, law="maxwell"), "law"),
+        E("Corrugation amplitude 1 m", lambda: wr.Corrugation(1.0, 0.05, 10), "amplitude"),
+        E("Corrugation wavelength 0", lambda: wr.Corrugation(1e-5, 0.0, 10), "wavelength"),
+        E("WheelPolygon order 0", lambda: wr.WheelPolygon(0, 1e-4), "order"),
+        E("rolling_noise speed = -60", lambda: wr.rolling_noise(wr.Track.paper(), speed=-60.0),
+          "speed"),
+        E("rolling_noise axles = 0", lambda: wr.rolling_noise(wr.Track.paper(), axles=0), "axles"),
+        E("NoiseSettings rail_panel = nan", lambda: wr.NoiseSettings(rail_panel=np.nan),
+          "rail_panel"),
     ]
 
 
@@ -397,6 +435,9 @@ def cli_entries(D):
     with open(esc, "w") as f:
         f.write('name = "evil \\u001b[2J"\n[cell]\nbay = 0.6\n[[attachment]]\nkind = "spring"\n'
                 'x = 0.0\nk = 1e8\neta = 0.1\n')
+    meas = os.path.join(D, "pad.csv")
+    with open(meas, "w") as f:
+        f.write("f_hz,k_real,k_imag\n" + "".join(f"{x:g},1e8,3e7\n" for x in (10, 100, 1000)))
     fast = ["--memory", "0.02", "--fmax", "2000"]
     E = lambda label, fn, name="", **kw: Entry("cli", label, fn, name, **kw)
     entries += [
@@ -419,6 +460,19 @@ def cli_entries(D):
         E("fit --receptance /dev/zero", lambda: _cli_refused(
             ["fit", "--track", esc, "--receptance", "/dev/zero", "--params", "k", "-o",
              os.path.join(D, "fit.toml")]), "/dev/zero"),
+        E("fit-damping /dev/zero", lambda: _cli_refused(
+            ["fit-damping", "/dev/zero", "-o", os.path.join(D, "law.toml")]), "/dev/zero"),
+        E("fit-damping --branches 0", lambda: _cli_refused(
+            ["fit-damping", meas, "--branches", "0", "-o", os.path.join(D, "law.toml")]),
+          "branches"),
+        E("noise --speed -60", lambda: _cli_refused(["noise", "--speed", "-60", "-o", "-"]),
+          "speed"),
+        E("noise --roughness /dev/zero", lambda: _cli_refused(
+            ["noise", "--roughness", "/dev/zero", "-o", "-"]), "/dev/zero"),
+        E("run --damping causual", lambda: _cli_refused(["run", "--damping", "causual"]),
+          "damping"),
+        E("run --corrugation 1,0.05,10 (1 m deep)", lambda: _cli_refused(
+            ["run", "--corrugation", "1,0.05,10", "--length", "0.3"] + fast), ""),
     ]
     entries += defect_option_entries(D, esc)
     return entries

@@ -10,6 +10,7 @@ each parameter's standard deviation (wheelrail.damping_fit).
 """
 import numpy as np
 
+from .. import inputfile
 from ..damping_fit import LAWS, fit_damping
 from ..trackfile import _law_lines, _line
 from .common import output
@@ -33,22 +34,24 @@ def register(sub):
 
 def read_csv(path):
     """(f_hz, K) from a CSV with the header f_hz,k_real,k_imag."""
-    with open(path, encoding="utf-8") as fh:
-        header = [h.strip() for h in fh.readline().strip().split(",")]
-        if tuple(header) != COLUMNS:
-            raise ValueError(f"{path}: header {','.join(header)!r}: expected "
-                             f"{','.join(COLUMNS)}")
-        rows = []
-        for n, line in enumerate(fh, start=2):
-            if not line.strip():
-                continue
-            cells = line.split(",")
-            if len(cells) != 3:
-                raise ValueError(f"{path}:{n}: expected 3 values, got {len(cells)}")
-            try:
-                rows.append([float(c) for c in cells])
-            except ValueError:
-                raise ValueError(f"{path}:{n}: {line.strip()!r}: expected numbers") from None
+    text = inputfile.read_text(path, "measured dynamic stiffness", inputfile.DATA_MAX,
+                               inputfile.DATA_EXPANSION)
+    lines = text.splitlines()
+    header = [h.strip() for h in (lines[0] if lines else "").split(",")]
+    if tuple(header) != COLUMNS:
+        raise ValueError(f"{path}: header {','.join(header)!r}: expected "
+                         f"{','.join(COLUMNS)}")
+    rows = []
+    for n, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        cells = line.split(",")
+        if len(cells) != 3:
+            raise ValueError(f"{path}:{n}: expected 3 values, got {len(cells)}")
+        try:
+            rows.append([float(c) for c in cells])
+        except ValueError:
+            raise ValueError(f"{path}:{n}: {line.strip()!r}: expected numbers") from None
     if not rows:
         raise ValueError(f"{path}: no data rows")
     a = np.array(rows)
