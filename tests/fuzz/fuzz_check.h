@@ -12,6 +12,12 @@
             __builtin_trap();                                                                      \
     } while (0)
 
-static inline int known(int st) { return st >= WR_EIO && st <= WR_INFO_CONTACT_LOST; }
+/* A documented status: an error code, WR_OK, or success with info flags. */
+static inline int known(int st)
+{
+    const int info = WR_INFO_CONTACT_LOST | WR_INFO_NEAR_CRITICAL | WR_INFO_NOT_PASSIVE |
+                     WR_INFO_SELF_EXCITED;
+    return st >= WR_EIO && (st <= 0 || (st & ~info) == 0);
+}
 
 #endif
