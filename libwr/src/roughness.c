@@ -518,56 +518,97 @@ static void cis(double phase, fftw_complex z)
     z[1] = sin(phase);
 }
 
+/* The grid's checks and the number of samples per period: the largest k
+ * with k step < L, in the arithmetic wr_roughness_sampler_sample uses. */
+static int sampler_grid(const wr_roughness *r, double step, double *kmax, wr_error *err)
+{
+    double ratio;
+    if (!wr__finite(step) || step <= 0)
+        return wr__err(err, WR_EINVAL, "step = %g m: must be positive and finite", step);
+    /* A step beyond the period L of the synthesised profile samples it at
+     * points that repeat nothing of its shape: a unit typed wrong, not a grid. */
+    if (step > r->L)
+        return wr__err(err, WR_EINVAL, "step = %g m: longer than the roughness period L = %g m",
+                       step, r->L);
+    ratio = r->L / step;
+    if (!(ratio < 4503599627370496.0)) /* 2^52 */
+        return wr__err(err, WR_EINVAL,
+                       "step = %g m: L / step = %g samples per period is too many", step, ratio);
+    *kmax = ceil(ratio) - 1.0;
+    if (*kmax < 0)
+        *kmax = 0;
+    while ((*kmax + 1.0) * step < r->L)
+        *kmax += 1.0;
+    while (*kmax > 0 && *kmax * step >= r->L)
+        *kmax -= 1.0;
+    return WR_OK;
+}
+
+/* Samples per block B and the FFT size nf >= n + B - 1. */
+static int sampler_block(const wr_roughness *r, size_t block, double kmax, size_t *B_out,
+                         size_t *nf_out, wr_error *err)
+{
+    size_t B, nf;
+    if (block > PROFILE_B_MAX)
+        return wr__err(err, WR_EINVAL, "block = %zu: at most %zu samples per block", block,
+                       PROFILE_B_MAX);
+    B = block ? block : wr__fft_size(2 * r->n) - r->n + 1;
+    if ((double)B > kmax + 1.0)
+        B = (size_t)kmax + 1;
+    nf = wr__fft_size(r->n + B - 1);
+    if (!block)
+        B = nf - r->n + 1 < (size_t)kmax + 1 ? nf - r->n + 1 : (size_t)kmax + 1;
+    if (B > PROFILE_B_MAX || nf > PROFILE_NF_MAX)
+        return wr__err(err, WR_EINVAL, "block = %zu: FFT size %zu beyond the limit %zu; set a "
+                       "smaller block", B, nf, PROFILE_NF_MAX);
+    *B_out = B;
+    *nf_out = nf;
+    return WR_OK;
+}
+
+/* The convolution kernel's spectrum and the output chirp of the sampler. */
+static void sampler_chirps(wr_roughness_sampler *p)
+{
+    const wr_roughness *r = p->r;
+    size_t l, m, nf = p->nf, B = p->B;
+    double inv;
+    dd w1 = omega_c(r, 0);
+    /* Kernel v_l = e^{-i theta l^2 / 2} for l = -(nb - 1) .. B - 1, stored
+     * circularly; nf >= nb + B - 1 keeps the two ends apart. */
+    memset(p->buf, 0, nf * sizeof(fftw_complex));
+    for (l = 0; l < B || l < p->nb; l++) {
+        double ph = -mod_2pi(dd_mul_d(p->theta, 0.5 * (double)l * (double)l));
+        if (l < B)
+            cis(ph, p->buf[l]);
+        if (l > 0 && l < p->nb)
+            cis(ph, p->buf[nf - l]);
+    }
+    fftw_execute(p->fwd);
+    inv = 1.0 / (double)nf;
+    for (l = 0; l < nf; l++) {
+        p->kern[l][0] = p->buf[l][0] * inv;
+        p->kern[l][1] = p->buf[l][1] * inv;
+    }
+    /* Output chirp e^{i (Omega_c1 m step + theta m^2 / 2)}. */
+    for (m = 0; m < B; m++) {
+        dd t = dd_add(dd_mul(w1, two_prod((double)m, p->step)),
+                      dd_mul_d(p->theta, 0.5 * (double)m * (double)m));
+        cis(mod_2pi(t), p->ochirp[m]);
+    }
+}
+
 wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r, const wr_roughness_sampler_config *cfg, wr_error *err)
 {
     wr_roughness_sampler *p;
-    double ratio, kmax, inv;
-    size_t B, nf, l, m;
+    double kmax = 0;
+    size_t B = 0, nf = 0;
     if (!r || !cfg) {
         wr__err(err, WR_EINVAL, "NULL argument");
         return NULL;
     }
-    if (!wr__finite(cfg->step) || cfg->step <= 0) {
-        wr__err(err, WR_EINVAL, "step = %g m: must be positive and finite", cfg->step);
+    if (sampler_grid(r, cfg->step, &kmax, err) ||
+        sampler_block(r, cfg->block, kmax, &B, &nf, err))
         return NULL;
-    }
-    /* A step beyond the period L of the synthesised profile samples it at
-     * points that repeat nothing of its shape: a unit typed wrong, not a grid. */
-    if (cfg->step > r->L) {
-        wr__err(err, WR_EINVAL, "step = %g m: longer than the roughness period L = %g m",
-                cfg->step, r->L);
-        return NULL;
-    }
-    ratio = r->L / cfg->step;
-    if (!(ratio < 4503599627370496.0)) { /* 2^52 */
-        wr__err(err, WR_EINVAL, "step = %g m: L / step = %g samples per period is too many",
-                cfg->step, ratio);
-        return NULL;
-    }
-    /* Largest k with k step < L, in the arithmetic wr_roughness_sampler_sample uses. */
-    kmax = ceil(ratio) - 1.0;
-    if (kmax < 0)
-        kmax = 0;
-    while ((kmax + 1.0) * cfg->step < r->L)
-        kmax += 1.0;
-    while (kmax > 0 && kmax * cfg->step >= r->L)
-        kmax -= 1.0;
-    if (cfg->block > PROFILE_B_MAX) {
-        wr__err(err, WR_EINVAL, "block = %zu: at most %zu samples per block", cfg->block,
-                PROFILE_B_MAX);
-        return NULL;
-    }
-    B = cfg->block ? cfg->block : wr__fft_size(2 * r->n) - r->n + 1;
-    if ((double)B > kmax + 1.0)
-        B = (size_t)kmax + 1;
-    nf = wr__fft_size(r->n + B - 1);
-    if (!cfg->block)
-        B = nf - r->n + 1 < (size_t)kmax + 1 ? nf - r->n + 1 : (size_t)kmax + 1;
-    if (B > PROFILE_B_MAX || nf > PROFILE_NF_MAX) {
-        wr__err(err, WR_EINVAL, "block = %zu: FFT size %zu beyond the limit %zu; set a smaller "
-                "block", B, nf, PROFILE_NF_MAX);
-        return NULL;
-    }
     p = calloc(1, sizeof *p);
     if (!p) {
         wr__err(err, WR_ENOMEM, "out of memory allocating a profile sampler");
@@ -595,31 +636,7 @@ wr_roughness_sampler *wr_roughness_sampler_create(const wr_roughness *r, const w
                 "%zu)", nf, r->n, B);
         return NULL;
     }
-    /* Kernel v_l = e^{-i theta l^2 / 2} for l = -(nb - 1) .. B - 1, stored
-     * circularly; nf >= nb + B - 1 keeps the two ends apart. */
-    memset(p->buf, 0, nf * sizeof(fftw_complex));
-    for (l = 0; l < B || l < p->nb; l++) {
-        double ph = -mod_2pi(dd_mul_d(p->theta, 0.5 * (double)l * (double)l));
-        if (l < B)
-            cis(ph, p->buf[l]);
-        if (l > 0 && l < p->nb)
-            cis(ph, p->buf[nf - l]);
-    }
-    fftw_execute(p->fwd);
-    inv = 1.0 / (double)nf;
-    for (l = 0; l < nf; l++) {
-        p->kern[l][0] = p->buf[l][0] * inv;
-        p->kern[l][1] = p->buf[l][1] * inv;
-    }
-    /* Output chirp e^{i (Omega_c1 m step + theta m^2 / 2)}. */
-    {
-        dd w1 = omega_c(r, 0);
-        for (m = 0; m < B; m++) {
-            dd t = dd_add(dd_mul(w1, two_prod((double)m, cfg->step)),
-                          dd_mul_d(p->theta, 0.5 * (double)m * (double)m));
-            cis(mod_2pi(t), p->ochirp[m]);
-        }
-    }
+    sampler_chirps(p);
     wr__err(err, WR_OK, "%s", "");
     return p;
 }
