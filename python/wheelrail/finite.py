@@ -28,6 +28,7 @@ from ._native import (NativeObject, ffi, lib, as_double_array, check_error, dptr
                       errmsg_of, new_error, receptance_pairs)
 from .memory import require
 from .provided import provided
+from .laws import CAUSAL_BAND
 from .track import KIND_FIELDS, Attachment, Rail, Track, attachment_from_config
 
 TWO_PI = 2.0 * math.pi
@@ -228,6 +229,22 @@ class FiniteTrack(NativeObject):
                    max_element=max_element,
                    name=name or f"{n_bays} bays of {track.name}"
                    + (f", {len(modify)} modified" if modify else ""))
+
+    def causal_twin(self, band=CAUSAL_BAND, f_ref=None) -> "FiniteTrack":
+        """This stretch with every hysteretic spring, the rail's loss and
+        the periodic ends' tracks replaced by their constant-loss causal
+        twins (Track.causal_twin: the same law per spring wherever it
+        sits), for the time-domain stretch; positions and ends kept."""
+        pad = 1.0  # m: the attachments as one cell strictly inside (0, bay)
+        cell = Track(self.rail, self.length + 2 * pad,
+                     [a.with_x(a.x - self.x_start + pad) for a in self.attachments])
+        twin = cell.causal_twin(band, f_ref)
+        atts = [t.with_x(a.x) for a, t in zip(self.attachments, twin.attachments)]
+        ends = [e.causal_twin(band, f_ref) if isinstance(e, Track) else e
+                for e in (self.left, self.right)]
+        return FiniteTrack(twin.rail, atts, self.x_start, self.x_end, left=ends[0],
+                           right=ends[1], max_element=self.max_element,
+                           name=f"{self.name}, causal")
 
     # ----------------------------------------------------------- info
     @property

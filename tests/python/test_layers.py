@@ -32,7 +32,7 @@ LAYERS = [
                       "cli.cmd_decay_rate", "cli.cmd_green",
                       "cli.cmd_receptance", "cli.cmd_report", "cli.cmd_roughness", "cli.cmd_run",
                       "cli.cmd_fit", "cli.cmd_fit_damping", "cli.cmd_sensitivity", "cli.cmd_noise",
-                      "cli.cmd_stretch",
+                      "cli.cmd_stretch", "cli.stretch_options",
                       "cli.__init__", "cli.__main__"]),
 ]
 LAYER = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}

@@ -1,13 +1,15 @@
 """wheelrail stretch: one wheel over a finite stretch in the time domain
 (wheelrail.stretch, docs/stretch.md): contact force, rail and wheel per step
 as CSV, and optionally the peak envelope of every support's pad force,
-ballast force and sleeper displacement."""
+ballast force and sleeper displacement.  `wheelrail run --layout` runs the
+same model with run's options (roughness, defects) and CSV."""
 import numpy as np
 
 from ..memory import require
 from ..stretch import Stretch
 from .common import add_track_options, output, track_from_args
 from .finite_options import add_finite_options, finite_track_or_none
+from .stretch_options import write_supports
 
 
 def register(sub):
@@ -55,11 +57,5 @@ def run(args):
                       f"{res['force'][k, 0]:.10e},{res['rail'][k, 0]:.10e},"
                       f"{res['wheel'][k, 0]:.10e}\n")
     if args.supports:
-        env = run_.envelope()
-        cols = [("pad_force", "n"), ("ballast_force", "n"), ("sleeper", "m")]
-        with output(args.supports) as out:
-            out.write("x_m," + ",".join(f"{c}_max_{u},{c}_min_{u}" for c, u in cols) + "\n")
-            for i, x in enumerate(run_.support_x):
-                vals = [v for c, _ in cols for v in (env[c][0][i], env[c][1][i])]
-                out.write(f"{x:.10g}," + ",".join(f"{v:.10e}" for v in vals) + "\n")
+        write_supports(args.supports, run_.support_x, run_.envelope())
     return 0 if np.all(np.isfinite(res["force"])) else 1

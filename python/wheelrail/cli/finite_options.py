@@ -5,7 +5,8 @@
                         closed by its exact semi-infinite continuation: an
                         independent cross-check of the periodic solver
     --layout FILE.toml  a finite layout file (docs/finite_layout.md); its
-                        [track] defaults to the command line's track
+                        [track] defaults to the command line's track;
+                        with --damping causal its laws are made causal
 
 A sub-command calls add_finite_options(parser) when it registers, then
 finite_track_or_none(args, periodic_track) and uses the result (when not
@@ -32,7 +33,11 @@ def finite_track_or_none(args, periodic_track):
         raise ValueError("--finite-bays and --layout are exclusive (a layout sets its own "
                          "stretch)")
     if layout is not None:
-        return FiniteTrack.from_toml(layout, track=periodic_track)
+        finite = FiniteTrack.from_toml(layout, track=periodic_track)
+        # --damping causal: the layout's own [track] and springs too, not only
+        # the command line's track
+        causal = getattr(args, "damping", "hysteretic") == "causal"
+        return finite.causal_twin() if causal else finite
     if bays is not None:
         if bays < 1:
             raise ValueError(f"--finite-bays = {bays}: must be >= 1")
