@@ -32,7 +32,7 @@ from . import (comparison, conclusions, convergence, differences, multiwheel, re
                yardstick)
 from . import settings as settings_mod
 from .context import Context, build_cases
-from .figures import causal, common, noise, readings
+from .figures import causal, common, noise, readings, stretch
 from .figures.common import Table, fmt_seconds
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -159,6 +159,7 @@ def _build_report(out_dir, s, pool, n_workers, given, log, t_start):
         # queue, so that the workers run them while this process draws
         causal.start(ctx)
         noise.start(ctx)
+        stretch.start(ctx)
         multiwheel.start_convergence(ctx)
         convergence.start(ctx)
         readings.start(ctx)

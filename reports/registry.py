@@ -70,6 +70,13 @@ SECTIONS += (
      "publication's conclusions hold on the twin. The sections above stay on the publication's "
      "law."),
 )
+SECTIONS += (
+    ("stretch", "Track that is not periodic (ours)", False,
+     "One wheel in the time domain over a finite stretch whose supports change along the track "
+     "(wheelrail.stretch, docs/stretch.md): a transition zone and a hanging sleeper, with the "
+     "force each pad and each sleeper's ballast carries. The tracks are the causal twins of the "
+     "publication's (a hysteretic law has no time-domain model)."),
+)
 SECTION_IDS = tuple(s[0] for s in SECTIONS)
 
 
