@@ -137,26 +137,34 @@ def fig_transition(ctx, spec=None):
             n = nums[(length, v)]
             rows.append([kind, f"{v:g}", fmt_fixed(n["q_zone"] / 1e3, 2),
                          fmt_fixed(n["q_zone"] / n["q_open"], 3),
-                         fmt_fixed(n["ballast_force"] / 1e3, 2), fmt_fixed(n["ballast_force_at"], 1),
+                         fmt_fixed(n["ballast_force"] / 1e3, 2),
+                         fmt_fixed(n["ballast_force_at"], 1),
                          fmt_fixed(n["ballast_force"] / n["ballast_force_open"], 3),
                          fmt_fixed(n["ballast_force_dynamic"], 3),
                          fmt_fixed(n["pad_force"] / 1e3, 2),
                          fmt_fixed(n["pad_force"] / n["pad_force_open"], 3)])
-    hi = speeds[-1]
-    ramp, step = nums[(sc.TRANSITION, hi)], nums[(0.0, hi)]
-    st_soft = res[("static", sc.TRANSITION)]["ballast_force"]
-    summary = (f"At {hi:g} m/s the gradual transition raises the peak contact force "
-               f"{100 * (ramp['q_zone'] / ramp['q_open'] - 1):+.1f} % over the open track's and "
-               f"the step {100 * (step['q_zone'] / step['q_open'] - 1):+.1f} %; the step's first "
-               f"stiff sleeper carries {100 * (step['ballast_force'] / step['ballast_force_open'] - 1):+.0f} % "
-               f"more ballast force than the stiff track beyond "
-               f"(the ramp {100 * (ramp['ballast_force'] / ramp['ballast_force_open'] - 1):+.0f} %).")
+    lo, hi = speeds[0], speeds[-1]
+    ramp = {v: nums[(sc.TRANSITION, v)] for v in speeds}
+    step = {v: nums[(0.0, v)] for v in speeds}
+
+    def rise(n, key):
+        return 100 * (n[key] / n[key + "_open"] - 1)
+    q_dev = max(abs(100 * (n["q_zone"] / n["q_open"] - 1)) for n in ramp.values())
+    first = [rise(n, "ballast_force") for n in step.values()]
+    summary = (f"Over the gradual transition the peak contact force is the open track's "
+               f"(within {q_dev:.1f} %) at every speed and the largest ballast force rises with "
+               f"speed as it does all along the track ({ramp[lo]['ballast_force'] / 1e3:.1f} → "
+               f"{ramp[hi]['ballast_force'] / 1e3:.1f} kN, {lo:g} → {hi:g} m/s); at the step the "
+               f"first stiff sleeper carries {min(first):+.0f} to {max(first):+.0f} % more than "
+               f"the stiff track beyond and the contact force peaks "
+               f"{100 * (step[hi]['q_zone'] / step[hi]['q_open'] - 1):+.1f} % above the open "
+               f"track's at {hi:g} m/s.")
     caption = (f"One wheel ({load / 1e3:g} kN, smooth rail) over the causal twin of the soft-pad "
                f"track (0.6 m bays) whose ballast stiffens ×{sc.TRANSITION_FACTOR:g} from x = 0, "
-               f"linearly over {sc.TRANSITION:g} m (shaded) or at once; time-domain finite stretch, "
-               f"f_max {sc.F_MAX:g} Hz, 10 m absorbing buffers. (a–c) The largest force each "
-               "sleeper's ballast and pad carry as the wheel passes, at each speed, beside the "
-               "static one of the load standing on that sleeper (the frequency-domain finite "
+               f"linearly over {sc.TRANSITION:g} m (shaded) or at once; time-domain finite "
+               f"stretch, f_max {sc.F_MAX:g} Hz, 10 m absorbing buffers. (a–c) The largest force "
+               "each sleeper's ballast and pad carry as the wheel passes, at each speed, beside "
+               "the static one of the load standing on that sleeper (the frequency-domain finite "
                "solver at 0 Hz, an independent method). (d) The peak contact force over the "
                "transition and over the open track on either side. On a smooth rail the "
                "constant load hardly feels a gradual transition; what rises with speed is the "

@@ -127,6 +127,13 @@ def remove_ballast(layout, at):
                           right=layout.right, name=f"{layout.name}, ballast removed at {at:g} m")
 
 
+#: how the section makes the void: (layout, x) -> the layout with the
+#: sleeper at x hanging.  The hook for a unilateral ballast with a 1 mm gap
+#: in parallel (a ballast that closes under load): a function of the same
+#: signature put here; the figures and their captions name "removed" now.
+VOID = remove_ballast
+
+
 def hanging_layouts():
     """(intact, voided) causal twins of the example file's track."""
     filed = wr.FiniteTrack.from_toml(HANGING_FILE).causal_twin()
@@ -134,7 +141,7 @@ def hanging_layouts():
     first = int(round(filed.x_start / track.bay))
     bays = int(round(filed.length / track.bay))
     intact = wr.FiniteTrack.from_periodic(track, bays, first_bay=first, name="intact")
-    return intact, remove_ballast(intact, HANGING_AT)
+    return intact, VOID(intact, HANGING_AT)
 
 
 def hanging_run(voided, speed):

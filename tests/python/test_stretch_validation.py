@@ -111,6 +111,6 @@ def test_transition_support_and_contact_forces_grow_with_speed(transition):
            for v, r in runs.items()}
     q = {v: r["q_max"] for v, r in runs.items()}
     assert peak[10.0] < peak[40.0] < peak[80.0]
-    assert dyn[80.0] > 1.15            # measured 1.23 (1.02 at 10 m/s)
+    assert dyn[80.0] > 1.15            # measured 1.34 (1.02 at 10 m/s)
     assert q[10.0] < q[40.0] < q[80.0]
     assert q[80.0] > 1.04 * wr.Wheel.paper().load   # measured 74.5 kN on 70 kN
