@@ -214,14 +214,14 @@ def fig_hanging(ctx, spec=None):
     ax[0].bar(x + 0.1, b["ballast_force"][sleeper] / 1e3, width=0.2, color="C1",
               label=f"ballast removed at x = {sc.HANGING_AT:g}")
     ax[0].set(xlabel="sleeper position x (m)", ylabel="largest ballast force (kN)",
-              xlim=(-3.0, 3.0))
-    ax[0].legend(fontsize=7)
+              xlim=(-3.0, 3.0), ylim=(0, 1.35 * b["ballast_force"][sleeper].max() / 1e3))
+    ax[0].legend(fontsize=7, loc="upper left", ncol=2)
     rise = {v: _neighbours(res, v) for v in speeds}
     for k, (name, mk) in (("ballast_force", ("ballast force", "o")),
                           ("sleeper", ("sleeper displacement", "s"))):
         for side, ls in ((0, "-"), (1, "--")):
             ax[1].plot(speeds, [100 * rise[v][k][side] for v in speeds], marker=mk, ls=ls,
-                       label=f"{name}, sleeper {'before' if side == 0 else 'after'} the void")
+                       label=f"{name}, {'before' if side == 0 else 'after'} the void")
     ax[1].axhspan(40, 100, color="0.92", zorder=0, lw=0)
     ax[1].axhline(100 * f_lit, color="k", lw=0.8)
     ax[1].axhline(100 * d_lit, color="k", lw=0.8, ls=":")
@@ -230,7 +230,7 @@ def fig_hanging(ctx, spec=None):
     ax[1].text(speeds[0], 100 * d_lit + 2, f"+{100 * d_lit:.0f} % displacement (published)",
                fontsize=6.5)
     ax[1].set(xlabel="speed (m/s)", ylabel="neighbour's increase (%)", ylim=(0, 150))
-    ax[1].legend(fontsize=6.5, loc="upper center", ncol=2)
+    ax[1].legend(fontsize=6.5, loc="upper left")
     for a_, t in zip(ax, (f"(a) ballast force at {HANGING_SPEED:g} m/s",
                           "(b) the neighbours against speed")):
         panel_label(a_, t)

@@ -1,0 +1,43 @@
+"""The report's section "Track that is not periodic" (reports/figures/
+stretch.py): its figures build from the quick settings, the published
+numbers beside them are the literature file's, and its runs register as
+pool tasks of the section."""
+import sys
+import tomllib
+
+import pytest
+
+
+@pytest.fixture
+def reports(root):
+    sys.path.insert(0, root)
+    try:
+        import reports
+        yield reports
+    finally:
+        sys.path.remove(root)
+
+
+def test_the_section_is_registered_with_its_two_figures(reports):
+    from reports import registry
+    figs = [s.number for s in registry.specs() if s.section == "stretch"]
+    assert figs == ["S1", "S2"] and not registry.spec("S1").needs_sweep
+
+
+def test_hanging_sleeper_figure_sets_the_published_rise_beside_its_own(reports, root):
+    from reports import registry, settings
+    from reports.context import Context
+    ctx = Context(settings.QUICK)
+    fig = registry.spec("S2").run(ctx)
+    with open(f"{root}/reports/stretch_literature.toml", "rb") as fh:
+        lit = tomllib.load(fh)
+    rows = fig.tables[0].rows
+    published = rows[-1]
+    assert published[3] == f"+{100 * lit['hanging_sleeper_ballast_force']['value']:.0f}"
+    assert published[5] == f"+{100 * lit['hanging_sleeper_displacement']['value']:.0f}"
+    # the void loads both neighbours more at every speed run
+    for r in rows[:-1]:
+        assert all(float(c.replace("−", "-")) > 0 for c in r[3:7]), r
+    assert fig.uri.panels == ("a", "b") and "ballast force" in fig.uri.csv
+    # the runs were the section's pool tasks (one per layout and speed)
+    assert {k[:2] for k in ctx._jobs} >= {("stretch", "hanging")}
