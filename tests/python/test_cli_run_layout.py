@@ -85,3 +85,15 @@ def test_a_bad_layout_key_is_named(cli_refuses, tmp_path):
     bad.write_text(HANGING.read_text().replace("first_bay = -10", "first_bays = -10"))
     line = cli_refuses("run", "--damping", "causal", "--layout", bad)
     assert "first_bays" in line
+
+
+def test_causal_twin_of_a_layout_is_the_layout_of_the_causal_twin():
+    """FiniteTrack.causal_twin (what --damping causal does to a layout file's
+    own track) gives, spring by spring, the layout built from
+    Track.causal_twin(), and keeps every position and end."""
+    track = wr.Track.paper("stiff", 0.544, True)
+    a = wr.FiniteTrack.from_periodic(track, 4, first_bay=-2).causal_twin()
+    b = wr.FiniteTrack.from_periodic(track.causal_twin(), 4, first_bay=-2)
+    assert a.attachments == b.attachments and a.rail == b.rail
+    assert a.left.attachments == b.left.attachments and (a.x_start, a.x_end) == (b.x_start, b.x_end)
+    assert a.causal_twin().attachments == a.attachments   # a causal layout stays as it is
