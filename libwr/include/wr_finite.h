@@ -78,6 +78,19 @@ typedef struct wr_finite_end {
                               Read (copied) by create, never freed by libwr */
 } wr_finite_end;
 
+/** A sleeper whose ballast is a unilateral contact with a gap (the real
+ *  hanging sleeper).  The ballast carries no tension, and touches the
+ *  sleeper only once the sleeper has moved down by `gap` from its unloaded
+ *  position (the track's own weight is not modelled: gap = 0 is a ballast
+ *  in contact at rest that lets go as soon as it would pull).  Only the
+ *  time-domain stretch (wr_stretch.h) models it: a unilateral contact is
+ *  not linear, so wr_finite_create refuses a layout that has any. */
+typedef struct wr_ballast_gap {
+    double x;   /* the sleeper's position, m: a layout attachment of kind
+                   sleeper within 1e-6 m */
+    double gap; /* m, >= 0, finite */
+} wr_ballast_gap;
+
 /** Configuration of a finite stretch (plain values; filled by
  *  wr_finite_config_init, then edited).  create copies everything,
  *  including the attachment array. */
@@ -95,6 +108,9 @@ typedef struct wr_finite_config {
                                to 20 kHz: 0.76 m for the Table 1 rail) */
     size_t max_sources;     /* sources per solve batch (workspace size);
                                0 = 32 */
+    size_t n_gaps;          /* unilateral ballasts (wr_stretch only; this
+                               solver refuses n_gaps > 0) */
+    const wr_ballast_gap *gaps; /* n_gaps entries, read by create */
 } wr_finite_config;
 
 /** Fill cfg with the Table 1 rail, an empty stretch (x_start = x_end = 0,

@@ -228,6 +228,13 @@ static int check_config(const wr_finite_config *cfg, wr_error *err)
         return wr__err(err, WR_EINVAL,
                        "stretch length x_end - x_start = %g - %g = %g m: must be positive",
                        cfg->x_end, cfg->x_start, length);
+    if (cfg->n_gaps > 0)
+        return wr__err(err, WR_EINVAL,
+                       "gaps[0]: the sleeper at x = %g m has ballast_gap = %g m, a unilateral "
+                       "ballast contact: it is not linear, so the frequency-domain solver has no "
+                       "model of it; run the layout in the time domain (wr_stretch, wr.simulate), "
+                       "or remove that sleeper's ballast for a fully voided sleeper",
+                       cfg->gaps ? cfg->gaps[0].x : 0.0, cfg->gaps ? cfg->gaps[0].gap : 0.0);
     if (!wr__finite(cfg->max_element) || cfg->max_element < 0)
         return wr__err(err, WR_EINVAL,
                        "max_element = %g m: must be >= 0 (0 = automatic) and finite",

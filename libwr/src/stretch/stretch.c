@@ -152,6 +152,7 @@ static int allocate_state(wr_stretch *s, wr_error *err)
 wr_stretch *wr_stretch_create(const wr_stretch_config *cfg, wr_error *err)
 {
     wr_stretch *s;
+    wr_finite_config lay;
     size_t i;
     int st;
     if (check_config(cfg, err))
@@ -166,7 +167,10 @@ wr_stretch *wr_stretch_create(const wr_stretch_config *cfg, wr_error *err)
         s->cfg.buffer = DEFAULT_BUFFER;
     if (s->cfg.buffer_damping == 0)
         s->cfg.buffer_damping = DEFAULT_DAMPING;
-    st = wr__stretch_place(s, &cfg->layout, err);
+    lay = cfg->layout; /* the gaps are this model's, not the placement's */
+    lay.n_gaps = 0;
+    lay.gaps = NULL;
+    st = wr__stretch_place(s, &lay, err);
     s->cfg.layout.attachments = NULL;
     s->cfg.layout.n_attachments = 0;
     for (i = 0; !st && i < s->n_att; i++)
@@ -178,6 +182,7 @@ wr_stretch *wr_stretch_create(const wr_stretch_config *cfg, wr_error *err)
         wr_stretch_destroy(s);
         return NULL;
     }
+    s->cfg.layout.gaps = NULL;
     wr__err(err, WR_OK, "%s", "");
     return s;
 }
@@ -189,6 +194,7 @@ void wr_stretch_destroy(wr_stretch *s)
         return;
     wr__klu_destroy(s->klu);
     wr__klu_destroy(s->kst);
+    wr__stretch_gap_free(s);
     free(s->scr6);
     wr__csc_free(&s->M);
     wr__csc_free(&s->K);

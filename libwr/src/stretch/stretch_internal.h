@@ -26,6 +26,7 @@ typedef struct st_spring {
     int a, b;
     double k, c;
     int b0, nb;
+    int gap;        /* 1 + its unilateral ballast (stretch_gap.c), or 0 */
 } st_spring;
 
 /* A Maxwell branch (spring k_j in series with a dashpot k_j tau_j) with
@@ -112,6 +113,12 @@ struct wr_stretch {
     double work;
     int nw;
     st_wheel w[WR_STRETCH_MAX_WHEELS];
+    int n_gap;              /* unilateral ballasts (stretch_gap.c) */
+    struct st_gap *gap;
+    double *gap_cols;       /* [n_gap][n] columns of Keff^-1 at their sleepers */
+    double *gap_static;     /* [n_gap][n] columns of K^-1 there (wheels only) */
+    double *gap_work;       /* [n_gap^2 + 3 n_gap] scratch */
+    int *gap_piv;           /* [2 n_gap] scratch */
 };
 
 /* stretch_mesh.c: the attachments of the layout (as wr_finite places them)
@@ -140,5 +147,26 @@ int wr__stretch_start(wr_stretch *s, wr_error *err);
 void wr__stretch_envelope_update(wr_stretch *s);
 /* Force in spring i now (N, positive in compression). */
 double wr__stretch_spring_force(const wr_stretch *s, size_t i);
+
+/* stretch_gap.c: unilateral ballasts with a gap, out of Keff, their
+ * forces solved with the wheels' contact each step. */
+#define WR_STRETCH_MAX_GAPS 32
+/* In assemble, before the factorisation: match the layout's gaps to their
+ * sleepers, take each such ballast out of K_eff (its spring stays in K). */
+int wr__stretch_gap_prepare(wr_stretch *s, const wr_finite_config *lay, wr_error *err);
+/* At the end of the start: the columns, the static unilateral state of
+ * the loaded track (loaded != 0), the wheels' rail in it. */
+int wr__stretch_gap_start(wr_stretch *s, int loaded, wr_error *err);
+/* The step's contact: wheels (A, B as contact() takes them) and ballasts
+ * together; adds the ballasts' part to s->du.  0 or -1. */
+int wr__stretch_gap_contact(wr_stretch *s, const double *A, double B[][WR_STRETCH_MAX_WHEELS],
+                            double *Q, double *delta);
+/* The ballast forces on the sleepers into a load vector p (at t_{n+1}). */
+void wr__stretch_gap_load(const wr_stretch *s, double *p);
+/* After the step's commit: the ballast surfaces and branches. */
+void wr__stretch_gap_commit(wr_stretch *s);
+/* The force of spring i's unilateral ballast now (N, compression). */
+double wr__stretch_gap_force(const wr_stretch *s, int gap);
+void wr__stretch_gap_free(wr_stretch *s);
 
 #endif

@@ -371,6 +371,8 @@ int wr__stretch_assemble(wr_stretch *s, wr_error *err)
     s->n_spr = b.n_spr;
     s->n_br = b.n_br;
     s->n_rb = b.n_rb;
+    if ((st = wr__stretch_gap_prepare(s, &s->cfg.layout, err)))
+        goto done;
     memset(&e2, 0, sizeof e2);
     s->klu = wr__klu_create(&s->Keff, "effective matrix", &e2);
     if (!s->klu)

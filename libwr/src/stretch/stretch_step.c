@@ -23,6 +23,8 @@ double wr__stretch_spring_force(const wr_stretch *s, size_t i)
     double dv = s->v[sp->a] - (sp->b == ST_GROUND ? 0.0 : s->v[sp->b]);
     double f = sp->k * du + sp->c * dv;
     int j;
+    if (sp->gap)
+        return wr__stretch_gap_force(s, sp->gap - 1);
     for (j = 0; j < sp->nb; j++)
         f += s->bf[sp->b0 + j];
     return f;
@@ -375,7 +377,8 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
         Q[j] = s->w[j].Q;
         delta[j] = s->w[j].delta;
     }
-    if (s->nw && contact(s, A, B, Q, delta))
+    if (s->n_gap ? wr__stretch_gap_contact(s, A, B, Q, delta)
+                 : s->nw && contact(s, A, B, Q, delta))
         return wr__msg(s->errmsg, WR_EINTERNAL,
                        "the contact equations did not converge at step %zu", s->steps + 1);
     for (j = 0; j < s->nw; j++)
@@ -392,6 +395,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     }
     for (j = 0; j < s->nw; j++)
         load_w(s->p1, s->w[j].n0, s->w[j].N, Q[j]);
+    wr__stretch_gap_load(s, s->p1);
     for (d = 0; d < n; d++) {
         if (!wr__finite(s->du[d]))
             return wr__msg(s->errmsg, WR_EINTERNAL, "non-finite state at step %zu",
@@ -399,6 +403,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
         work += 0.5 * (s->p0[d] + s->p1[d]) * s->du[d];
     }
     commit(s, Q, delta, zhat);
+    wr__stretch_gap_commit(s);
     tmp = s->p0;
     s->p0 = s->p1;
     s->p1 = tmp;
@@ -485,6 +490,8 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
         w->v = 0;
         w->a = on ? 0.0 : w->p.load / w->p.mass;
     }
+    if (s->n_gap && (j = wr__stretch_gap_start(s, loaded, err)) != WR_OK)
+        return j;
     wr__stretch_envelope_update(s);
     return WR_OK;
 }

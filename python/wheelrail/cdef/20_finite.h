@@ -12,6 +12,10 @@ typedef struct wr_finite_end {
     wr_track_config track;
 } wr_finite_end;
 
+typedef struct wr_ballast_gap {
+    double x, gap;
+} wr_ballast_gap;
+
 typedef struct wr_finite_config {
     wr_rail rail;
     double x_start, x_end;
@@ -20,6 +24,8 @@ typedef struct wr_finite_config {
     wr_finite_end left, right;
     double max_element;
     size_t max_sources;
+    size_t n_gaps;
+    const wr_ballast_gap *gaps;
 } wr_finite_config;
 
 void wr_finite_config_init(wr_finite_config *cfg);
