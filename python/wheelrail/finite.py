@@ -114,6 +114,22 @@ def fill_periodic(track: Track, n_bays, first_bay=0, modify=None):
     return atts
 
 
+def _check_gaps(gaps) -> tuple:
+    """ballast_gaps as a tuple of (x, gap) floats, gap >= 0 (m)."""
+    if isinstance(gaps, (str, bytes)) or not hasattr(gaps, "__iter__"):
+        raise checks.invalid(f"ballast_gaps = {checks.shown(gaps)}: expected (x, gap) pairs")
+    out = []
+    for i, pair in enumerate(gaps):
+        if isinstance(pair, (str, bytes)) or not hasattr(pair, "__len__") or len(pair) != 2:
+            raise checks.invalid(f"ballast_gaps[{i}] = {checks.shown(pair)}: expected (x, gap)")
+        x = checks.number(pair[0], f"ballast_gaps[{i}] x", unit="m")
+        g = checks.number(pair[1], f"ballast_gaps[{i}] gap", unit="m")
+        if g < 0:
+            raise checks.invalid(f"ballast_gaps[{i}] gap = {g:g} m: must be >= 0")
+        out.append((x, g))
+    return tuple(out)
+
+
 class FiniteTrack(NativeObject):
     """A finite stretch ``x_start <= x <= x_end`` (m) of rail carrying
     attachments at absolute positions.
@@ -124,7 +140,11 @@ class FiniteTrack(NativeObject):
     an attachment at cell position 0 of the right track sits at x_end), or
     ``"free"``, ``"pinned"``, ``"clamped"`` for a rail of finite length.
     ``max_element`` (m) bounds element lengths for round-off only (the
-    elements are exact); None picks it from the rail.
+    elements are exact); None picks it from the rail.  ``ballast_gaps``:
+    (x, gap) pairs (m), the sleepers at x whose ballast is a unilateral
+    contact touching once the sleeper has gone down by gap (the real
+    hanging sleeper): only the time-domain run (wr.simulate, Stretch)
+    models them; the frequency-domain methods refuse such a layout.
 
     The object holds one solver; methods may be called from several
     threads (calls are serialised); ``close()`` frees it early, after which
@@ -133,7 +153,7 @@ class FiniteTrack(NativeObject):
 
     def __init__(self, rail: Rail, attachments, x_start: float, x_end: float,
                  left="free", right="free", max_element: float | None = None,
-                 name: str | None = None):
+                 name: str | None = None, ballast_gaps=()):
         self.rail = checks.instance(rail, Rail, "rail")
         self.x_start = checks.number(x_start, "x_start", unit="m")
         self.x_end = checks.number(x_end, "x_end", unit="m")
@@ -158,6 +178,7 @@ class FiniteTrack(NativeObject):
                                               f"{abs(self.x_end - self.x_start):g} m long")
         self.max_element = max_element
         self.attachments = tuple(atts)
+        self.ballast_gaps = _check_gaps(ballast_gaps)
         cfg, keep = self._layout_config()
         err = new_error()
         handle = lib.wr_finite_create(cfg, err)
@@ -175,9 +196,10 @@ class FiniteTrack(NativeObject):
                 fixed.append(a if out.x == a.x else a.with_x(out.x))
         self.attachments = tuple(fixed)
 
-    def _layout_config(self):
+    def _layout_config(self, gaps: bool = False):
         """The C layout (wr_finite_config) and the objects it points into
-        (keep them alive while the config is used)."""
+        (keep them alive while the config is used); with ``gaps`` the
+        ballast gaps, which only the time-domain stretch takes."""
         atts = self.attachments
         cfg = ffi.new("wr_finite_config *")
         lib.wr_finite_config_init(cfg)
@@ -197,7 +219,21 @@ class FiniteTrack(NativeObject):
             else:
                 c.kind = END_KINDS[end]
         cfg.max_element = 0.0 if self.max_element is None else self.max_element
+        if gaps and self.ballast_gaps:
+            garr = ffi.new("wr_ballast_gap[]", len(self.ballast_gaps))
+            for i, (x, g) in enumerate(self.ballast_gaps):
+                garr[i].x, garr[i].gap = x, g
+            cfg.n_gaps, cfg.gaps = len(self.ballast_gaps), garr
+            keep.append(garr)
         return cfg, keep
+
+    def _linear_only(self, what):
+        if self.ballast_gaps:
+            x, g = self.ballast_gaps[0]
+            raise checks.invalid(f"{what}: the sleeper at x = {x:g} m has ballast_gap = {g:g} m, "
+                                 "a unilateral ballast contact, which is not linear: the "
+                                 "frequency-domain solver has no model of it; run the layout in "
+                                 "the time domain (wr.simulate) or remove that sleeper's ballast")
 
     # ----------------------------------------------------------- builders
     @classmethod
@@ -210,7 +246,7 @@ class FiniteTrack(NativeObject):
     @classmethod
     def from_periodic(cls, track: Track, n_bays: int, modify=None, first_bay: int = 0,
                       extra=(), left=None, right=None, max_element=None,
-                      name: str | None = None) -> "FiniteTrack":
+                      name: str | None = None, ballast_gaps=()) -> "FiniteTrack":
         """``n_bays`` cells of the periodic ``track`` (cells first_bay ..
         first_bay + n_bays - 1, in the track's own coordinates, so x and xi
         mean what they mean for ``track.receptance``), closed at both ends by
@@ -219,13 +255,13 @@ class FiniteTrack(NativeObject):
         attachment ``index`` of the stretch (x order: bay by bay, within a
         bay as in ``track.attachments``), ``{index: None}`` removes it,
         ``{index: Attachment}`` replaces it.  ``extra`` attachments (absolute
-        x) are added afterwards."""
+        x) are added afterwards; ``ballast_gaps`` as in the constructor."""
         atts = fill_periodic(track, n_bays, first_bay, modify)
         n_bays, first_bay = int(n_bays), int(first_bay)  # checked by fill_periodic
         atts += list(extra)
         return cls(track.rail, atts, first_bay * track.bay, (first_bay + n_bays) * track.bay,
                    left=track if left is None else left, right=track if right is None else right,
-                   max_element=max_element,
+                   max_element=max_element, ballast_gaps=ballast_gaps,
                    name=name or f"{n_bays} bays of {track.name}"
                    + (f", {len(modify)} modified" if modify else ""))
 
@@ -265,6 +301,7 @@ class FiniteTrack(NativeObject):
         static case) broadcast against each other.  With rotation=True also
         returns the rotation response (rad/N) as a second array.  One sparse
         factorisation per distinct frequency."""
+        self._linear_only("receptance")
         omega = ffi.new("double[1]")
 
         def call(w, xs, xis, o, r):
@@ -281,6 +318,7 @@ class FiniteTrack(NativeObject):
         (n_frequencies, n_attachments), m/N: "rail" (rail displacement at
         the attachment), "mass1" (sleeper / oscillator mass / damper M1),
         "mass2" (damper M2); zero where a kind has no such mass."""
+        self._linear_only("attachment_response")
         xi = checks.number(xi, "xi", unit="m")
         f = np.atleast_1d(as_double_array(f_hz, "f_hz")).ravel()
         n = len(self.attachments)

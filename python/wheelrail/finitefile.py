@@ -37,6 +37,8 @@ docs/finite_layout.md; examples/layouts/hanging_sleeper.toml is an example.
     # law_pad = "prony"        #   law with the track file's keys (law_pad,
     # k_branch_pad = [...]     #   k_branch_pad, tau_branch_pad, c_pad, ...):
     # tau_branch_pad = [...]   #   without law_pad they change the current law
+    # ballast_gap = 1e-3       # a sleeper's ballast as a unilateral contact
+                               #   with this gap (m; time domain only)
 
     [[attachment]]             # optional: extra attachments, absolute x (m)
     kind = "damper"            #   with every key of the kind (as in a track file)
@@ -65,6 +67,7 @@ TOP_KEYS = {"name", "track", "stretch", "ends", "modify", "attachment", "rail"}
 STRETCH_KEYS = {"bays", "first_bay", "x_start", "x_end", "max_element"}
 END_NAMES = ("periodic",) + tuple(END_KINDS)
 AT_TOL = 1e-6  # m
+GAP_KEY = "ballast_gap"  # a sleeper's unilateral ballast (m), time domain only
 
 
 def _fail(path, msg):
@@ -258,8 +261,19 @@ def _rail(path, tab):
     return Rail(**{k: _number(path, "rail", k, v) for k, v in tab.items()})
 
 
-def _modifications(path, items, filled):
-    """[[modify]] tables -> {index: changes or None} over the filled list."""
+def _gap(path, where, kind, value) -> float:
+    """A ballast_gap key: a sleeper's only, a finite number >= 0 (m)."""
+    if kind != "sleeper":
+        _fail(path, f"{where}.{GAP_KEY}: a {kind} has no ballast (only a sleeper takes a gap)")
+    gap = _number(path, where, GAP_KEY, value)
+    if gap < 0:
+        _fail(path, f"{where}.{GAP_KEY} = {value!r} m: must be >= 0")
+    return gap
+
+
+def _modifications(path, items, filled, gaps):
+    """[[modify]] tables -> {index: changes or None} over the filled list;
+    their ballast gaps into gaps {index: gap}."""
     out = {}
     for i, item in enumerate(items):
         where = f"modify[{i}]"
@@ -281,7 +295,12 @@ def _modifications(path, items, filled):
             _fail(path, f"{where}: attachment {idx} (x = {filled[idx].x:g} m) is modified twice")
         att = filled[idx]
         changes = {k: v for k, v in item.items() if k not in ("index", "at")}
-        if "remove" in changes:
+        if GAP_KEY in changes:
+            gaps[idx] = _gap(path, where, att.kind, changes.pop(GAP_KEY))
+            if "remove" in changes:
+                _fail(path, f"{where}: remove = true cannot be combined with {GAP_KEY}")
+            if not changes:
+                continue
             if changes["remove"] is not True:
                 _fail(path, f"{where}.remove = {changes['remove']!r}: expected true")
             if len(changes) > 1:
@@ -374,8 +393,10 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
             _fail(path, f"stretch.bays = {bays}: must be >= 1")
         first = _integer(path, "stretch", "first_bay", st.get("first_bay", 0))
         filled = fill_periodic(track, bays, first)
-        mods = _modifications(path, modify_items, filled)
+        gapped = {}
+        mods = _modifications(path, modify_items, filled, gapped)
         atts = fill_periodic(track, bays, first, mods)
+        gaps = [((mods[i] if i in mods else filled[i]).x, g) for i, g in sorted(gapped.items())]
         x_start, x_end = first * track.bay, (first + bays) * track.bay
     else:
         if "first_bay" in st:
@@ -388,8 +409,12 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
                   "list attachments with [[attachment]] instead")
         x_start = _number(path, "stretch", "x_start", st["x_start"])
         x_end = _number(path, "stretch", "x_end", st["x_end"])
-        atts = []
+        atts, gaps = [], []
     for i, item in enumerate(_array_of_tables(path, data, "attachment")):
+        if GAP_KEY in item:
+            item = dict(item)
+            gaps.append((_number(path, f"attachment[{i}]", "x", item.get("x")),
+                         _gap(path, f"attachment[{i}]", item.get("kind"), item.pop(GAP_KEY))))
         atts.append(parse_attachment(path, f"attachment[{i}]", item))
 
     ends = _table(path, data, "ends")
@@ -407,7 +432,7 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
             sides[side] = kind
     try:
         return FiniteTrack(rail, atts, x_start, x_end, left=sides["left"], right=sides["right"],
-                           max_element=max_element, name=name or str(path))
+                           max_element=max_element, name=name or str(path), ballast_gaps=gaps)
     except errors.WrError as e:
         raise type(e)(f"{path}: {e}", e.status) from None
 

@@ -51,7 +51,7 @@ class Stretch(NativeObject):
         layout = checks.instance(layout, FiniteTrack, "layout")
         cfg = ffi.new("wr_stretch_config *")
         lib.wr_stretch_config_init(cfg)
-        lay, keep = layout._layout_config()
+        lay, keep = layout._layout_config(gaps=True)
         cfg.layout = lay[0]
         cfg.dt = checks.number(dt, "dt", positive=True, unit="s")
         cfg.speed = checks.number(speed, "speed", unit="m/s")
