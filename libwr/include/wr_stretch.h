@@ -118,6 +118,13 @@ typedef struct wr_stretch_config {
     int start;               /* a wr_start: WR_START_STATIC (default) or WR_START_REST */
     int n_wheels;            /* 0 .. WR_STRETCH_MAX_WHEELS */
     wr_stretch_wheel wheel[WR_STRETCH_MAX_WHEELS];
+    /* NULL: independent rigid wheels.  Else a vehicle (wr_train.h, e.g.
+     * wr_vehicle_linear_model at this dt) whose `wheels` are the n_wheels
+     * wheels: it replaces their masses and static loads (the static start
+     * holds its wheels at z = 0 for their loads), and the stretch drives it
+     * through its operations.  The caller keeps the model, which must
+     * outlive the stretch and serve no other stepper meanwhile. */
+    const struct wr_vehicle_model *vehicle;
 } wr_stretch_config;
 
 /** Defaults: wr_finite_config_init's layout (set x_end and the

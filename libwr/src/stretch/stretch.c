@@ -178,7 +178,8 @@ wr_stretch *wr_stretch_create(const wr_stretch_config *cfg, wr_error *err)
             s->n_sup++;
     if (st || (st = resolution(s, err)) || (st = wr__stretch_mesh(s, err)) ||
         (st = wr__stretch_assemble(s, err)) || (st = allocate_state(s, err)) ||
-        (st = wr__stretch_start(s, err))) {
+        (st = wr__stretch_vehicle_setup(s, err)) || (st = wr__stretch_start(s, err)) ||
+        (st = wr__stretch_vehicle_start(s, err))) {
         wr_stretch_destroy(s);
         return NULL;
     }

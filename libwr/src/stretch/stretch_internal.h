@@ -118,6 +118,7 @@ struct wr_stretch {
     double *gap_cols;       /* [n_gap][n] columns of Keff^-1 at their sleepers */
     double *gap_static;     /* [n_gap][n] columns of K^-1 there (wheels only) */
     double *gap_work;       /* [n_gap^2 + 3 n_gap] scratch */
+    double vz[WR_STRETCH_MAX_WHEELS]; /* the vehicle's staged wheels */
     int *gap_piv;           /* [2 n_gap] scratch */
 };
 
@@ -165,6 +166,20 @@ int wr__stretch_gap_contact(wr_stretch *s, const double *A, double B[][WR_STRETC
 void wr__stretch_gap_load(const wr_stretch *s, double *p);
 /* After the step's commit: the ballast surfaces and branches. */
 void wr__stretch_gap_commit(wr_stretch *s);
+/* stretch_vehicle.c: a vehicle (wr_vehicle_ops) above the wheels. */
+/* In create, before the start: the checks and the static wheel loads. */
+int wr__stretch_vehicle_setup(wr_stretch *s, wr_error *err);
+/* After the start: the vehicle's own start on the wheels' state. */
+int wr__stretch_vehicle_start(wr_stretch *s, wr_error *err);
+/* The step's prediction: the vehicle's zhat and H replace the rigid
+ * wheels' in A, B and zhat. */
+int wr__stretch_vehicle_predict(wr_stretch *s, double *A, double B[][WR_STRETCH_MAX_WHEELS],
+                                double *zhat);
+/* Stage the vehicle's step end for Q (before the stretch commits), then
+ * keep it and put its wheels into the wheel states (after). */
+int wr__stretch_vehicle_correct(wr_stretch *s, const double *Q);
+void wr__stretch_vehicle_commit(wr_stretch *s);
+
 /* The force of spring i's unilateral ballast now (N, compression). */
 double wr__stretch_gap_force(const wr_stretch *s, int gap);
 void wr__stretch_gap_free(wr_stretch *s);

@@ -373,6 +373,9 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     s->solves++;
     if (wr__klu_solve(s->klu, 1, s->du) || wheels_setup(s, r, A, B, zhat))
         return wr__msg(s->errmsg, WR_EINTERNAL, "KLU solve failed at step %zu", s->steps + 1);
+    if (s->cfg.vehicle && wr__stretch_vehicle_predict(s, A, B, zhat))
+        return wr__msg(s->errmsg, WR_EINTERNAL, "the vehicle's prediction failed at step %zu",
+                       s->steps + 1);
     for (j = 0; j < s->nw; j++) {
         Q[j] = s->w[j].Q;
         delta[j] = s->w[j].delta;
@@ -381,6 +384,9 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
                  : s->nw && contact(s, A, B, Q, delta))
         return wr__msg(s->errmsg, WR_EINTERNAL,
                        "the contact equations did not converge at step %zu", s->steps + 1);
+    if (s->cfg.vehicle && wr__stretch_vehicle_correct(s, Q))
+        return wr__msg(s->errmsg, WR_EINTERNAL, "the vehicle's state is not finite at step %zu",
+                       s->steps + 1);
     for (j = 0; j < s->nw; j++)
         for (k = 0; k < 4; k++) {
             const double *c = s->w[j].cols + (size_t)k * n;
@@ -404,6 +410,8 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     }
     commit(s, Q, delta, zhat);
     wr__stretch_gap_commit(s);
+    if (s->cfg.vehicle)
+        wr__stretch_vehicle_commit(s);
     tmp = s->p0;
     s->p0 = s->p1;
     s->p1 = tmp;

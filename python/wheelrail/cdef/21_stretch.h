@@ -4,11 +4,13 @@
 typedef struct wr_stretch_wheel {
     double mass, hertz, load, x0;
 } wr_stretch_wheel;
+struct wr_vehicle_model;
 typedef struct wr_stretch_config {
     wr_finite_config layout;
     double dt, speed, f_max, element, buffer, buffer_damping;
     int lumped, start, n_wheels;
     wr_stretch_wheel wheel[8];
+    const struct wr_vehicle_model *vehicle;
 } wr_stretch_config;
 typedef enum wr_stretch_quantity {
     WR_STRETCH_SPRING0_FORCE = 0, WR_STRETCH_SPRING1_FORCE = 1, WR_STRETCH_RAIL = 2,
