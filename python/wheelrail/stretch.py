@@ -25,6 +25,8 @@ from . import checks
 from ._native import (NativeObject, as_double_array, check, check_error, dptr, dptr_out,
                       errmsg_of, ffi, lib, new_error)
 from .finite import FiniteTrack
+from .train import _vehicle_config
+from .vehicle import Vehicle
 
 QUANTITIES = {"pad_force": lib.WR_STRETCH_SPRING0_FORCE,
               "ballast_force": lib.WR_STRETCH_SPRING1_FORCE,
@@ -42,12 +44,16 @@ class Stretch(NativeObject):
     publication's wheel, all at ``speed`` (m/s).  ``f_max`` (Hz) is the
     frequency the run must resolve (elements and step are refused when they
     cannot); ``element``, ``buffer`` (m) and ``buffer_damping`` (1/s): None
-    for automatic.  ``start``: "static" or "rest".
+    for automatic.  ``start``: "static" or "rest".  ``vehicle``: a
+    wr.Vehicle above the wheels (one wheel dict per vehicle wheel, its x0;
+    the vehicle's masses, Hertz constants and static loads replace the
+    dicts'); None: independent rigid wheels.
     """
 
     def __init__(self, layout: FiniteTrack, dt: float, speed: float = 0.0,
                  f_max: float = 5000.0, wheels=(), element=None, buffer=None,
-                 buffer_damping=None, start: str = "static", lumped: bool = False):
+                 buffer_damping=None, start: str = "static", lumped: bool = False,
+                 vehicle: Vehicle | None = None):
         layout = checks.instance(layout, FiniteTrack, "layout")
         cfg = ffi.new("wr_stretch_config *")
         lib.wr_stretch_config_init(cfg)
@@ -76,12 +82,21 @@ class Stretch(NativeObject):
                 setattr(cfg.wheel[i], key, checks.number(value, f"wheels[{i}].{key}"))
         cfg.n_wheels = len(wheels)
         self.n_wheels = len(wheels)
+        model = _vehicle_model(vehicle, cfg, len(wheels)) if vehicle is not None else None
         err = new_error()
         handle = lib.wr_stretch_create(cfg, err)
         del keep
         if handle == ffi.NULL:
+            if model is not None:
+                lib.wr_vehicle_model_free(model)
             check_error(err.status or lib.WR_EINVAL, err)
-        self._own(handle, lib.wr_stretch_destroy, "Stretch", exclusive=True,
+
+        def destroy(h):  # the vehicle's content outlives the stretch
+            lib.wr_stretch_destroy(h)
+            if model is not None:
+                lib.wr_vehicle_model_free(model)
+
+        self._own(handle, destroy, "Stretch", exclusive=True,
                   errmsg=errmsg_of(lib.wr_stretch_errmsg))
         with self._native.use() as h:
             n = lib.wr_stretch_support_count(h)
@@ -167,3 +182,31 @@ class Stretch(NativeObject):
         return {k: getattr(i, k) for k in ("n_dof", "n_nodes", "n_elements", "steps",
                                            "lost_steps", "element", "x_min", "x_max",
                                            "wavelength", "period_error", "n_branches")}
+
+
+def _vehicle_model(vehicle, cfg, n_wheels):
+    """The linear (or bump-stop) vehicle model at the stretch's dt, set into
+    cfg (the caller frees it with wr_vehicle_model_free)."""
+    checks.instance(vehicle, Vehicle, "vehicle")
+    if vehicle.n_wheels != n_wheels:
+        raise checks.invalid(f"vehicle: {vehicle.n_wheels} wheels, {n_wheels} wheel positions "
+                             "given")
+    vcfg, keep = _vehicle_config(vehicle)
+    model = ffi.new("wr_vehicle_model *")
+    err = new_error()
+    if vehicle.bump_stops:
+        stops = ffi.new("wr_bump_stop[]", len(vehicle.bump_stops))
+        for i, b in enumerate(vehicle.bump_stops):
+            stops[i].dof_a, stops[i].dof_b, stops[i].gap, stops[i].stiffness = b
+        st = lib.wr_vehicle_bumpstop_model(vcfg, len(stops), stops, cfg.dt, model, err)
+    else:
+        st = lib.wr_vehicle_linear_model(vcfg, cfg.dt, model, err)
+    if st:
+        check_error(st, err)
+    for i, d in enumerate(vehicle.wheel_dofs):
+        cfg.wheel[i].mass = float(vehicle.mass[d, d])
+        cfg.wheel[i].hertz = float(vehicle.hertz[i])
+        cfg.wheel[i].load = 0.0  # the vehicle's statics give it
+    cfg.vehicle = model
+    del keep
+    return model

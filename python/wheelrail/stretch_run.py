@@ -23,6 +23,8 @@ from .contact import Result, Wheel, _roughness_array
 from .finite import FiniteTrack
 from .simulation import simulate
 from .stretch import QUANTITIES, Stretch
+from .train import TrainResult, _roughness
+from .vehicle import Vehicle
 
 DEFAULT_STEP = 0.002         # m of travel per step, as the periodic runs
 # the step must keep Newmark's period error (w dt)^2/12 within the 5 % the
@@ -38,6 +40,16 @@ class StretchResult(Result):
     ``supports`` {x, and per quantity (max, min) over the run} for every
     support (pad_force, ballast_force in N, positive in compression; rail,
     sleeper, mass2 in m), and the model's size (``info``)."""
+
+    supports: dict = None
+    info: dict = None
+
+
+@dataclasses.dataclass
+class StretchTrainResult(TrainResult):
+    """A vehicle's run over a finite stretch: a wr.TrainResult (arrays
+    (steps, wheels); x the vehicle's reference point, wheel i at x +
+    offsets[i]) plus ``supports`` and ``info`` as in StretchResult."""
 
     supports: dict = None
     info: dict = None
@@ -68,9 +80,8 @@ def run(layout, speed: float = 40.0, roughness=None, length=None, step=None,
         raise checks.invalid(f"{names}: a setting of the periodic kernel method, not of a run "
                              f"over a finite stretch (wr.FiniteTrack)")
     if vehicle is not None:
-        raise checks.invalid(f"vehicle = {checks.shown(vehicle)}: a vehicle over a finite "
-                             f"stretch is not available yet; run its wheels on the periodic "
-                             f"track, or one wheel here")
+        return _run_vehicle(layout, checks.instance(vehicle, Vehicle, "vehicle"), speed,
+                            roughness, length, step, start, f_max, x0, element)
     speed = checks.number(speed, "speed", positive=True, unit="m/s")
     step = checks.number(DEFAULT_STEP if step is None else step, "step", positive=True, unit="m")
     wheel = Wheel.paper() if wheel is None else checks.instance(wheel, Wheel, "wheel")
@@ -103,3 +114,37 @@ def run(layout, speed: float = 40.0, roughness=None, length=None, step=None,
                          speed=speed, lost_contact_steps=int(info["lost_steps"]), start=start,
                          track=layout, flags=int(out["flags"]), wheel=wheel,
                          supports=supports, info=info)
+
+
+def _run_vehicle(layout, vehicle, speed, roughness, length, step, start, f_max, x0, element):
+    """A vehicle's wheels over the stretch: x0 is the vehicle's reference
+    point (its offset 0; default: its rearmost wheel 2 m into the stretch)."""
+    speed = checks.number(speed, "speed", positive=True, unit="m/s")
+    step = checks.number(DEFAULT_STEP if step is None else step, "step", positive=True, unit="m")
+    lo, hi = min(vehicle.offsets), max(vehicle.offsets)
+    dt = step / speed
+    f_max = min(F_MAX_DEFAULT, F_MAX_PER_DT / dt) if f_max is None else f_max
+    x0 = layout.x_start + END_CLEARANCE - lo if x0 is None else checks.number(x0, "x0", unit="m")
+    if length is None:
+        length = layout.x_end - END_CLEARANCE - hi - x0
+    length = checks.number(length, "length", unit="m")
+    n = int(round(length / step))
+    if n < 1 or x0 + lo < layout.x_start or x0 + hi + n * step > layout.x_end:
+        raise checks.invalid(f"length = {length:g} m from x0 = {x0:g} m: the vehicle (wheels "
+                             f"at {lo:g} .. {hi:g} m from x0) must stay on the stretch "
+                             f"[{layout.x_start:g}, {layout.x_end:g}] m")
+    r = np.ascontiguousarray(_roughness(roughness, None, n, step, vehicle, Wheel()))
+    model = Stretch(layout, dt=dt, speed=speed, f_max=f_max, element=element, start=start,
+                    wheels=[{"x0": x0 + a} for a in vehicle.offsets], vehicle=vehicle)
+    out = model.run(n, r)
+    k = np.arange(1, n + 1)
+    envelope = model.envelope()
+    info = model.info()
+    supports = {"x": model.support_x.copy(), **{q: envelope[q] for q in QUANTITIES}}
+    N = vehicle.n_wheels
+    return StretchTrainResult(t=k * dt, x=x0 + k * step, contact_force=out["force"],
+                              rail_displacement=out["rail"], wheel_displacement=out["wheel"],
+                              roughness=r, dt=dt, step=step, speed=speed, vehicle=vehicle,
+                              static_loads=vehicle.static_loads(), start=start, track=layout,
+                              lost_contact_steps=np.full(N, int(info["lost_steps"])),
+                              flags=int(out["flags"]), supports=supports, info=info)

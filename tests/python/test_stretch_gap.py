@@ -74,3 +74,4 @@ def test_time_domain_limits(track):
     assert b["ballast_force"][mid] == pytest.approx(a["ballast_force"][mid], rel=1e-9)
     assert c["ballast_force"][mid] == 0.0
     assert c["ballast_force"][mid + 1] > a["ballast_force"][mid + 1]
+

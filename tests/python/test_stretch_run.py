@@ -64,8 +64,8 @@ def test_what_a_finite_stretch_cannot_take_is_refused_by_name(twin):
     track, layout = twin
     with pytest.raises(WrValueError, match="memory"):
         wr.simulate(layout, speed=40.0, length=1.0, memory=0.1)
-    with pytest.raises(WrValueError, match="vehicle"):
-        wr.simulate(layout, speed=40.0, length=1.0, vehicle=wr.Vehicle.bogie())
+    with pytest.raises(WrValueError, match="vehicle"):  # a vehicle runs, but not off the end
+        wr.simulate(layout, speed=40.0, length=50.0, vehicle=wr.Vehicle.bogie())
     with pytest.raises(WrValueError, match="length"):
         wr.simulate(layout, speed=40.0, length=50.0)
     with pytest.raises(WrValueError, match="roughness"):
