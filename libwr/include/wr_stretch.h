@@ -61,7 +61,12 @@
  * of a step are solved by Newton's method on the compressions (one wheel:
  * the scalar root of the contact stepper).  Start: static equilibrium of
  * the wheels at rest on the stretch at x0 (WR_START_STATIC) or unloaded
- * touching (WR_START_REST).  Fixed-point forces (a shaker, a harmonic
+ * touching (WR_START_REST).  A vehicle (cfg.vehicle, any wr_vehicle_ops
+ * model) may replace the rigid wheels' dynamics: its predicted wheels and
+ * instantaneous compliance enter the contact equations.  A layout's
+ * ballast gaps (wr_finite_config.gaps) make those sleepers' ballasts
+ * unilateral contacts, solved with the wheels each step (docs/stretch.md,
+ * "A hanging sleeper with a gap").  Fixed-point forces (a shaker, a harmonic
  * load) may be applied at any step, with or without wheels.
  *
  * Outputs.  Per step and wheel: contact force, rail under the wheel, wheel
