@@ -15,46 +15,11 @@
 #include <string.h>
 #include <time.h>
 
+#include "../tests/c/two_bogies.h"
 #include "wr.h"
 
-#define NW 4
-#define ND 8
+#define NW TB_WHEELS
 #define CELLS 146 /* x in [-30, 57.6] m */
-
-/* The two-bogie vehicle's matrices (row-major) as wr.Vehicle.two_bogies
- * builds them without a car body: each frame carries a dead load so that
- * every wheel's static load is `load`. */
-static void two_bogies(double mw, double load, double *M, double *C, double *K, double *f,
-                       int *wd, double *off)
-{
-    const double mb = 1300.0, jb = 1050.0, kp = 1.2e6, cp = 1.5e4, a = 1.25, g = 9.81;
-    int i, r, c, b;
-    memset(M, 0, ND * ND * sizeof *M);
-    memset(C, 0, ND * ND * sizeof *C);
-    memset(K, 0, ND * ND * sizeof *K);
-    for (i = 0; i < NW; i++) {
-        double v[ND] = {0};
-        b = i / 2;
-        wd[i] = i;
-        off[i] = 19.0 * b - a + 2 * a * (i % 2);
-        M[i * ND + i] = mw;
-        f[i] = mw * g;
-        v[i] = 1.0;
-        v[4 + 2 * b] = -1.0;
-        v[5 + 2 * b] = (i % 2) ? -a : a;
-        for (r = 0; r < ND; r++)
-            for (c = 0; c < ND; c++) {
-                K[r * ND + c] += kp * v[r] * v[c];
-                C[r * ND + c] += cp * v[r] * v[c];
-            }
-    }
-    for (b = 0; b < 2; b++) {
-        M[(4 + 2 * b) * ND + 4 + 2 * b] = mb;
-        M[(5 + 2 * b) * ND + 5 + 2 * b] = jb;
-        f[4 + 2 * b] = 2 * (load - mw * g);
-        f[5 + 2 * b] = 0;
-    }
-}
 
 /* The ballast of a sleeper (static spring and its branches) times s. */
 static void scale_ballast(wr_attachment *a, double s)
@@ -73,14 +38,14 @@ int main(void)
     wr_attachment buf[CELLS];
     wr_stretch_config sc;
     wr_stretch_info info;
-    wr_vehicle_config vc;
+    tb_vehicle v;
     wr_vehicle_model vm;
     wr_stretch *s;
     wr_error e;
-    double M[ND * ND], C[ND * ND], K[ND * ND], f[ND], off[NW], hi[CELLS], lo[CELLS], xs[CELLS];
+    double hi[CELLS], lo[CELLS], xs[CELLS];
     double *Q = malloc((size_t)n * NW * sizeof *Q), t0, t_create, t_run, c0, cpu, qmax = 0;
     double mean = 0, bsoft = 0, bstiff = 0;
-    int wd[NW], k, i;
+    int k, i;
     wr_track_config_paper(&soft, WR_PAD_SOFT, 0.6, 0);
     wr_track_config_make_causal(&soft, WR_CAUSAL_F_LO, WR_CAUSAL_F_HI, 0, NULL);
     wr_track_config_copy(&stiff, &soft);
@@ -94,19 +59,12 @@ int main(void)
     sc.speed = V;
     sc.f_max = 0.12 / sc.dt;
     sc.n_wheels = NW;
-    two_bogies(sc.wheel[0].mass, sc.wheel[0].load, M, C, K, f, wd, off);
+    tb_build(&v, sc.wheel[0].mass, sc.wheel[0].load, 1.2e6, 1.5e4, 1.25, 19.0);
     for (i = 0; i < NW; i++)
-        sc.wheel[i].x0 = -28.0 + 1.25 + off[i];
-    vc.dofs = ND;
-    vc.wheels = NW;
-    vc.mass = M;
-    vc.damping = C;
-    vc.stiffness = K;
-    vc.force = f;
-    vc.wheel_dof = wd;
+        sc.wheel[i].x0 = -28.0 + v.offset[i];
     c0 = (double)clock() / CLOCKS_PER_SEC;
     t0 = bench_now();
-    if (!Q || wr_vehicle_linear_model(&vc, sc.dt, &vm, &e)) {
+    if (!Q || wr_vehicle_linear_model(&v.vc, sc.dt, &vm, &e)) {
         printf("vehicle refused: %s\n", e.message);
         return 1;
     }

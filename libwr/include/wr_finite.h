@@ -54,6 +54,7 @@
 #define WR_FINITE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "wr.h"
 
@@ -132,6 +133,20 @@ WR_API void wr_finite_config_init(wr_finite_config *cfg);
 WR_API int wr_finite_config_periodic(wr_finite_config *cfg, const wr_track_config *track,
                                      int first_cell, int n_cells, wr_attachment *buf,
                                      size_t buf_len, wr_error *err);
+
+/** Sleeper positions with random spacing from a seed (a layout's random
+ *  region): x[0] = x_start, x[k+1] = x[k] + spacing + std z_k, z_k
+ *  standard normal draws truncated at 3 (redrawn beyond; Box-Muller on
+ *  wr_rng seeded with `seed`, wr_roughness.h), while x[k] <= x_end -
+ *  (spacing - 3 std), so that a sleeper at x_end is no closer than the
+ *  shortest gap.  All m.  Deterministic: the same arguments give the same
+ *  positions.  *n = the count (also when cap is too small); x (cap values,
+ *  may be NULL when cap = 0) receives the first min(cap, *n).
+ *  @return WR_OK, or WR_EINVAL (x_start >= x_end or not finite, spacing
+ *  <= 0, std < 0 or >= spacing / 3, cap < *n) naming the values. */
+WR_API int wr_finite_random_spacing(double x_start, double x_end, double spacing, double std,
+                                    uint64_t seed, size_t cap, double *x, size_t *n,
+                                    wr_error *err);
 
 typedef struct wr_finite wr_finite;
 

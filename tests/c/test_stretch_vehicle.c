@@ -7,52 +7,15 @@
 #include <string.h>
 
 #include "wr.h"
+#include "two_bogies.h"
 #include "wrtest.h"
 
 #define BAYS 30
-#define NW 4
-#define ND 8 /* 4 wheels, then bounce and pitch of each bogie */
-#define G 9.81
+#define NW TB_WHEELS
 #define MW 600.0   /* kg, the wheel */
-#define MB 1300.0  /* kg, half a bogie frame */
-#define JB 1050.0  /* kg m^2 */
 #define LOAD 70e3  /* N per wheel */
-#define A 1.25     /* m, half the wheelbase */
 #define WX0 (-7.0) /* m, the first wheel */
-#define BD 4.0     /* m between the bogie centres (short: the stretch is 18 m) */
-
-/* Row-major M, C, K and the forces of the two-bogie vehicle with primary
- * stiffness kp (N/m per wheel) and damping cp; wheel i at WX0 + xw[i]. */
-static void two_bogies(double kp, double cp, double *M, double *C, double *K, double *f,
-                       int *wd, double *xw)
-{
-    int i, b, r, c;
-    memset(M, 0, ND * ND * sizeof *M);
-    memset(C, 0, ND * ND * sizeof *C);
-    memset(K, 0, ND * ND * sizeof *K);
-    for (i = 0; i < NW; i++) {
-        double v[ND] = {0};
-        b = i / 2;
-        wd[i] = i;
-        xw[i] = b * BD + (i % 2) * 2 * A;
-        M[i * ND + i] = MW;
-        f[i] = MW * G;
-        v[i] = 1.0;
-        v[4 + 2 * b] = -1.0;
-        v[5 + 2 * b] = (i % 2) ? -A : A; /* pitch positive: the front end up */
-        for (r = 0; r < ND; r++)
-            for (c = 0; c < ND; c++) {
-                K[r * ND + c] += kp * v[r] * v[c];
-                C[r * ND + c] += cp * v[r] * v[c];
-            }
-    }
-    for (b = 0; b < 2; b++) {
-        M[(4 + 2 * b) * ND + 4 + 2 * b] = MB;
-        M[(5 + 2 * b) * ND + 5 + 2 * b] = JB;
-        f[4 + 2 * b] = 2 * (LOAD - MW * G); /* the frame's weight and the body's share */
-        f[5 + 2 * b] = 0;
-    }
-}
+#define BD 4.0     /* m between the frame centres (short: the stretch is 18 m) */
 
 static void layout(wr_stretch_config *sc, const wr_track_config *tc, wr_attachment *buf)
 {
@@ -71,30 +34,22 @@ static int run(const wr_track_config *tc, double kp, double cp, size_t n, double
 {
     wr_attachment buf[BAYS];
     wr_stretch_config sc;
-    wr_vehicle_config vc;
     wr_vehicle_model vm;
-    double M[ND * ND], C[ND * ND], K[ND * ND], f[ND], xw[NW];
-    int wd[NW], i, st;
+    tb_vehicle v;
+    int i, st;
     wr_stretch *s;
     wr_error e;
     layout(&sc, tc, buf);
-    two_bogies(kp > 0 ? kp : 1.0, cp, M, C, K, f, wd, xw);
+    tb_build(&v, MW, LOAD, kp > 0 ? kp : 1.0, cp, 1.25, BD);
     sc.n_wheels = NW;
     for (i = 0; i < NW; i++) {
-        sc.wheel[i].x0 = WX0 + xw[i];
+        sc.wheel[i].x0 = WX0 + v.offset[i];
         sc.wheel[i].mass = MW;
         sc.wheel[i].load = LOAD;
     }
     memset(&vm, 0, sizeof vm);
     if (kp > 0) {
-        vc.dofs = ND;
-        vc.wheels = NW;
-        vc.mass = M;
-        vc.damping = C;
-        vc.stiffness = K;
-        vc.force = f;
-        vc.wheel_dof = wd;
-        if (wr_vehicle_linear_model(&vc, sc.dt, &vm, &e))
+        if (wr_vehicle_linear_model(&v.vc, sc.dt, &vm, &e))
             return wrt_check(0, "vehicle model (%s)", e.message), -1;
         sc.vehicle = &vm;
     }
@@ -144,21 +99,12 @@ static void refusals(const wr_track_config *tc)
 {
     wr_attachment buf[BAYS];
     wr_stretch_config sc;
-    wr_vehicle_config vc;
     wr_vehicle_model vm;
-    double M[ND * ND], C[ND * ND], K[ND * ND], f[ND], xw[NW];
-    int wd[NW];
+    tb_vehicle v;
     wr_error e;
     layout(&sc, tc, buf);
-    two_bogies(1.2e6, 0, M, C, K, f, wd, xw);
-    vc.dofs = ND;
-    vc.wheels = NW;
-    vc.mass = M;
-    vc.damping = C;
-    vc.stiffness = K;
-    vc.force = f;
-    vc.wheel_dof = wd;
-    wr_vehicle_linear_model(&vc, 2 * sc.dt, &vm, &e);
+    tb_build(&v, MW, LOAD, 1.2e6, 0, 1.25, BD);
+    wr_vehicle_linear_model(&v.vc, 2 * sc.dt, &vm, &e);
     sc.vehicle = &vm;
     sc.n_wheels = NW;
     wrt_check(!wr_stretch_create(&sc, &e) && strstr(e.message, "vehicle") != NULL,

@@ -33,6 +33,9 @@ int wr_finite_config_periodic(wr_finite_config *cfg, const wr_track_config *trac
                               int first_cell, int n_cells, wr_attachment *buf,
                               size_t buf_len, wr_error *err);
 
+int wr_finite_random_spacing(double x_start, double x_end, double spacing, double std,
+                             uint64_t seed, size_t cap, double *x, size_t *n, wr_error *err);
+
 typedef struct wr_finite wr_finite;
 wr_finite *wr_finite_create(const wr_finite_config *cfg, wr_error *err);
 void wr_finite_destroy(wr_finite *f);
