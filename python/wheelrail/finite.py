@@ -114,6 +114,28 @@ def fill_periodic(track: Track, n_bays, first_bay=0, modify=None):
     return atts
 
 
+def random_spacing(x_start: float, x_end: float, spacing: float, std: float,
+                   seed: int) -> np.ndarray:
+    """Sleeper positions (m) from x_start with gaps spacing + std z, z
+    standard normal truncated at 3 (libwr's generator from `seed`:
+    wr_finite_random_spacing, deterministic), none beyond x_end -
+    (spacing - 3 std)."""
+    x0 = checks.number(x_start, "x_start", unit="m")
+    x1 = checks.number(x_end, "x_end", unit="m")
+    sp = checks.number(spacing, "spacing", positive=True, unit="m")
+    sd = checks.number(std, "spacing_std", nonnegative=True, unit="m")
+    seed = checks.integer(seed, "seed", minimum=0, maximum=2**64 - 1)
+    n = ffi.new("size_t *")
+    err = new_error()
+    st = lib.wr_finite_random_spacing(x0, x1, sp, sd, seed, 0, ffi.NULL, n, err)
+    if n[0] == 0:  # refused (the message names the values), or an empty region
+        check_error(st, err)
+    out = np.empty(n[0])
+    check_error(lib.wr_finite_random_spacing(x0, x1, sp, sd, seed, out.size, dptr_out(out), n,
+                                             err), err)
+    return out
+
+
 def _check_gaps(gaps) -> tuple:
     """ballast_gaps as a tuple of (x, gap) floats, gap >= 0 (m)."""
     if isinstance(gaps, (str, bytes)) or not hasattr(gaps, "__iter__"):

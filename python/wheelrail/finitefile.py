@@ -48,6 +48,13 @@ docs/finite_layout.md; examples/layouts/hanging_sleeper.toml is an example.
     [rail]                     # optional: rail of the stretch (default: the
                                #   track's rail, else Table 1); keys as [track.rail]
 
+    [[random_spacing]]         # optional, with bays: the attachments filled
+    x_start = 3.0              #   in [x_start, x_end) replaced by the track's
+    x_end = 12.0               #   sleeper at random positions: gaps spacing +
+    spacing = 0.6              #   spacing_std z (m, z standard normal within
+    spacing_std = 0.03         #   +-3), libwr's generator from seed (an
+    seed = 1                   #   integer >= 0): the same file, the same track
+
 Unknown keys, missing keys and wrong types raise WrValueError naming the key.
 """
 import dataclasses
@@ -57,13 +64,15 @@ import tomllib
 
 from . import errors
 from ._native import lib
-from .finite import END_KINDS, FiniteTrack, fill_periodic
+from .finite import END_KINDS, FiniteTrack, fill_periodic, random_spacing
 from .laws import LAW_COLUMNS, LAW_PARAMS, LAWS, Law
 from .track import (KIND_COLUMNS, KIND_FIELDS, KIND_SPRINGS, RAIL_SCALARS, Attachment, Rail,
                     Track, spring_names)
 from .trackfile import parse_track, read_bytes, show
 
-TOP_KEYS = {"name", "track", "stretch", "ends", "modify", "attachment", "rail"}
+TOP_KEYS = {"name", "track", "stretch", "ends", "modify", "attachment", "rail",
+            "random_spacing"}
+RANDOM_KEYS = {"x_start", "x_end", "spacing", "spacing_std", "seed"}
 STRETCH_KEYS = {"bays", "first_bay", "x_start", "x_end", "max_element"}
 END_NAMES = ("periodic",) + tuple(END_KINDS)
 AT_TOL = 1e-6  # m
@@ -331,6 +340,41 @@ def _modified(path, where, att, changes) -> Attachment:
     return new
 
 
+def _random_regions(path, items, track, atts, modified):
+    """The filled attachments with each [[random_spacing]] region's replaced
+    by the track's sleeper at random positions (wr_finite_random_spacing).
+    An attachment a [[modify]] selects may not lie in a region."""
+    sleepers = [a for a in track.attachments if a.kind == "sleeper"]
+    spans = []
+    for i, item in enumerate(items):
+        where = f"random_spacing[{i}]"
+        _unknown(path, where, item, RANDOM_KEYS)
+        missing = RANDOM_KEYS - set(item)
+        if missing:
+            _fail(path, f"missing key(s) in {where}: {_keys(missing)}")
+        if not sleepers:
+            _fail(path, f"{where}: the track's cell has no sleeper to place")
+        lo, hi = (_number(path, where, k, item[k]) for k in ("x_start", "x_end"))
+        seed = item["seed"]
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+            _fail(path, f"{where}.seed = {item['seed']!r}: expected an integer in [0, 2^64)")
+        for a, b in spans:
+            if lo < b and a < hi:
+                _fail(path, f"{where}: [{lo:g}, {hi:g}) m overlaps another region [{a:g}, {b:g})")
+        for x in modified:
+            if lo <= x < hi:
+                _fail(path, f"{where}: [{lo:g}, {hi:g}) m replaces the attachment at x = {x:g} m "
+                      "that a [[modify]] changes")
+        spans.append((lo, hi))
+        try:
+            xs = random_spacing(lo, hi, _number(path, where, "spacing", item["spacing"]),
+                                _number(path, where, "spacing_std", item["spacing_std"]), seed)
+        except errors.WrError as e:
+            raise type(e)(f"{path}: {where}: {e}", e.status) from None
+        atts = [a for a in atts if not lo <= a.x < hi] + [sleepers[0].with_x(float(x)) for x in xs]
+    return sorted(atts, key=lambda a: a.x)
+
+
 def _toml(text: str, path):
     """Parse a layout's TOML; syntax errors become WrValueError naming the path."""
     try:
@@ -397,6 +441,8 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
         mods = _modifications(path, modify_items, filled, gapped)
         atts = fill_periodic(track, bays, first, mods)
         gaps = [((mods[i] if i in mods else filled[i]).x, g) for i, g in sorted(gapped.items())]
+        atts = _random_regions(path, _array_of_tables(path, data, "random_spacing"), track, atts,
+                               [filled[i].x for i in set(mods) | set(gapped)])
         x_start, x_end = first * track.bay, (first + bays) * track.bay
     else:
         if "first_bay" in st:
@@ -407,6 +453,8 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
         if modify_items:
             _fail(path, "[[modify]] needs stretch.bays (it changes the filled attachments); "
                   "list attachments with [[attachment]] instead")
+        if "random_spacing" in data:
+            _fail(path, "[[random_spacing]] needs stretch.bays (it places the track's sleeper)")
         x_start = _number(path, "stretch", "x_start", st["x_start"])
         x_end = _number(path, "stretch", "x_end", st["x_end"])
         atts, gaps = [], []

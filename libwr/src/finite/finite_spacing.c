@@ -53,7 +53,9 @@ int wr_finite_random_spacing(double x_start, double x_end, double spacing, doubl
     if (cap && !x)
         return wr__err(err, WR_EINVAL, "x is NULL with cap = %zu", cap);
     wr_rng_seed(&g, seed);
-    while (xk <= x_end - dmin) {
+    /* the slack keeps a sleeper that rounding puts a hair beyond the limit
+     * (regular spacing summed up: x_start + k spacing) */
+    while (xk <= x_end - dmin + 1e-9 * spacing) {
         if (k < cap)
             x[k] = xk;
         k++;
