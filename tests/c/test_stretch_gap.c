@@ -161,6 +161,58 @@ static void statics(const wr_track_config *tc)
     wr_stretch_destroy(rem);
 }
 
+/* 4. Energy: an undamped stretch (loss-free sleepers, pinned ends) whose
+ * middle sleeper hangs 0.1 mm above an elastic ballast, struck for 1 ms
+ * and then free for 0.5 s: the ballast opens and closes every cycle; the
+ * energy (the ballast's own included) stays what the force put in, up to
+ * the trapezoidal rule's error at the steps where the contact switches. */
+static void energy(void)
+{
+    wr_attachment buf[10];
+    wr_stretch_config sc;
+    wr_ballast_gap g = {2.7, 1e-4};
+    wr_stretch *s;
+    wr_stretch_energy en;
+    wr_error e;
+    double E0 = 0, drift = 0, xf = 2.7, F, fmax_b = 0;
+    int k, i, n_pulse = 50, n = 25000;
+    wr_stretch_config_init(&sc);
+    for (i = 0; i < 10; i++)
+        buf[i] = wr_attachment_sleeper(0.3 + 0.6 * i, 1e8, 0.0, 131.0, 4e7, 0.0);
+    sc.layout.rail.eta = 0.0;
+    sc.layout.x_start = 0.0;
+    sc.layout.x_end = 6.0;
+    sc.layout.attachments = buf;
+    sc.layout.n_attachments = 10;
+    sc.layout.gaps = &g;
+    sc.layout.n_gaps = 1;
+    sc.layout.left.kind = sc.layout.right.kind = WR_END_PINNED;
+    sc.dt = 2e-5;
+    sc.f_max = 2000;
+    s = wr_stretch_create(&sc, &e);
+    wrt_check(s != NULL, "undamped stretch with a gap created (%s)", e.message);
+    if (!s)
+        return;
+    for (k = 1; k <= n_pulse + n; k++) {
+        F = k < n_pulse ? 5e4 * sin(WRT_PI * k / n_pulse) : 0.0;
+        wr_stretch_step(s, NULL, 1, &xf, &F, NULL);
+        wr_stretch_get_energy(s, &en);
+        fmax_b = fmax(fmax_b, value(s, WR_STRETCH_SPRING1_FORCE, 4));
+        if (k == n_pulse)
+            E0 = en.kinetic + en.strain;
+        else if (k > n_pulse)
+            drift = fmax(drift, fabs(en.kinetic + en.strain - E0) / E0);
+    }
+    printf("# energy with a gap: %.4g J after the pulse (work %.4g J), drift %.3g over 0.5 s, "
+           "peak ballast force %.0f N\n", E0, en.work, drift, fmax_b);
+    wrt_check(fmax_b > 0, "the gap closes (%.0f N)", fmax_b);
+    wrt_check(fabs(en.work / E0 - 1) < 1e-3, "the energy is the work of the force (%.4g J)",
+              en.work);
+    /* measured 2e-4: the switching steps' error, second order in dt */
+    wrt_check(drift < 1e-3, "energy kept to the switching error over 0.5 s (%.3g)", drift);
+    wr_stretch_destroy(s);
+}
+
 static void refusals(const wr_track_config *tc)
 {
     wr_attachment buf[BAYS];
@@ -199,6 +251,7 @@ void wrt_suite_stretch_gap(void)
     wr_track_config tc;
     causal_track(&tc);
     refusals(&tc);
+    energy();
     statics(&tc);
     gap_zero(&tc);
     gap_huge(&tc);

@@ -316,7 +316,7 @@ int wr_stretch_get_energy(const wr_stretch *s, wr_stretch_energy *e)
         return WR_EINVAL;
     memset(e, 0, sizeof *e);
     e->kinetic = quad(&s->M, s->v, s->y);
-    e->strain = quad(&s->K, s->u, s->y);
+    e->strain = quad(&s->K, s->u, s->y) + wr__stretch_gap_energy(s);
     for (i = 0; i < s->n_br; i++)
         if (s->br[i].k > 0)
             e->strain += 0.5 * s->bf[i] * s->bf[i] / s->br[i].k;

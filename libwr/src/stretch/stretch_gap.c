@@ -32,6 +32,7 @@ struct st_gap {
     int spring, dof, b0, nb; /* its spring, the sleeper, its branches in s->bf */
     double gap, k, b;
     double surf, F, F0; /* surface, force now; F_lin(s_n) of the step */
+    double Fn;          /* the force at the step's start */
     double uh;          /* sleeper displacement with no ballast force change */
     double E[WR_STRETCH_MAX_WHEELS]; /* compliance wheel contact - sleeper */
 };
@@ -260,6 +261,7 @@ static void step_setup(wr_stretch *s, double B[][WR_STRETCH_MAX_WHEELS])
         struct st_gap *q = &s->gap[g];
         const double *col = s->gap_cols + (size_t)g * n;
         q->uh = s->u[q->dof] + s->du[q->dof];
+        q->Fn = q->F;
         q->F0 = q->k * q->surf;
         for (j = 0; j < q->nb; j++)
             q->F0 += s->br[q->b0 + j].e * s->bf[q->b0 + j];
@@ -368,6 +370,8 @@ void wr__stretch_gap_commit(wr_stretch *s)
     for (g = 0; g < s->n_gap; g++) {
         struct st_gap *q = &s->gap[g];
         double s1 = q->F > 0 ? s->u[q->dof] - q->gap : q->surf - q->F0 / q->b;
+        /* the step's work counted the ballast as a load: it is the track's */
+        s->work += 0.5 * (q->Fn + q->F) * s->du[q->dof];
         for (j = 0; j < q->nb; j++) {
             const st_branch *br = &s->br[q->b0 + j];
             s->bf[q->b0 + j] = br->e * s->bf[q->b0 + j] + br->g * (s1 - q->surf);
@@ -377,6 +381,18 @@ void wr__stretch_gap_commit(wr_stretch *s)
 }
 
 double wr__stretch_gap_force(const wr_stretch *s, int gap) { return s->gap[gap].F; }
+
+double wr__stretch_gap_energy(const wr_stretch *s)
+{
+    double e = 0;
+    int g;
+    for (g = 0; g < s->n_gap; g++) {
+        const struct st_gap *q = &s->gap[g];
+        double u = s->u[q->dof];
+        e += 0.5 * q->k * (q->surf * q->surf - u * u);
+    }
+    return e;
+}
 
 void wr__stretch_gap_free(wr_stretch *s)
 {

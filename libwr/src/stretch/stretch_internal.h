@@ -182,6 +182,9 @@ void wr__stretch_vehicle_commit(wr_stretch *s);
 
 /* The force of spring i's unilateral ballast now (N, compression). */
 double wr__stretch_gap_force(const wr_stretch *s, int gap);
+/* What the gapped ballasts' static springs hold beyond the bilateral
+ * springs K counts (J): sum of k (s^2 - u^2) / 2. */
+double wr__stretch_gap_energy(const wr_stretch *s);
 void wr__stretch_gap_free(wr_stretch *s);
 
 #endif
