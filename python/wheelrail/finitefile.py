@@ -300,7 +300,7 @@ def _modifications(path, items, filled, gaps):
                 _fail(path, f"{where}.at = {at!r} m: no attachment of the stretch there "
                       f"(within {AT_TOL:g} m)")
             idx = hits[0]
-        if idx in out:
+        if idx in out or idx in gaps:
             _fail(path, f"{where}: attachment {idx} (x = {filled[idx].x:g} m) is modified twice")
         att = filled[idx]
         changes = {k: v for k, v in item.items() if k not in ("index", "at")}
@@ -310,6 +310,7 @@ def _modifications(path, items, filled, gaps):
                 _fail(path, f"{where}: remove = true cannot be combined with {GAP_KEY}")
             if not changes:
                 continue
+        if "remove" in changes:
             if changes["remove"] is not True:
                 _fail(path, f"{where}.remove = {changes['remove']!r}: expected true")
             if len(changes) > 1:

@@ -75,3 +75,13 @@ def test_time_domain_limits(track):
     assert c["ballast_force"][mid] == 0.0
     assert c["ballast_force"][mid + 1] > a["ballast_force"][mid + 1]
 
+
+
+def test_gap_with_other_changes_and_with_remove(track):
+    text = LAYOUT.format(gap=1e-3) + "k_pad = 2e8\n"
+    lay = parse_layout(text, track=track)
+    assert lay.ballast_gaps == ((0.0, 1e-3),)
+    mid = [a for a in lay.attachments if a.x == 0.0][0]
+    assert dict(mid.params)["k_pad"] == 2e8
+    with pytest.raises(wr.WrValueError, match="remove = true cannot be combined"):
+        parse_layout(LAYOUT.format(gap=1e-3) + "remove = true\n", track=track)

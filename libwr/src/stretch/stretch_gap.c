@@ -342,12 +342,15 @@ int wr__stretch_gap_contact(wr_stretch *s, const double *A, double B[][WR_STRETC
         double scale = 0, change = sweep_wheels(s, A, B, Q, delta, &scale, &bad);
         change = fmax(change, sweep_ballasts(s, Q, &scale));
         if (bad)
-            return -1;
+            break;
         if (change <= SWEEP_TOL * scale)
             break;
     }
-    if (it == SWEEPS_MAX)
+    if (bad || it == SWEEPS_MAX) { /* a refused step leaves the state as it was */
+        for (g = 0; g < s->n_gap; g++)
+            s->gap[g].F = s->gap[g].Fn;
         return -1;
+    }
     for (g = 0; g < s->n_gap; g++) {
         const double *col = s->gap_cols + (size_t)g * n;
         double F = s->gap[g].F;
