@@ -118,8 +118,8 @@ struct wr_stretch {
     double *gap_cols;       /* [n_gap][n] columns of Keff^-1 at their sleepers */
     double *gap_static;     /* [n_gap][n] columns of K^-1 there (wheels only) */
     double *gap_work;       /* [n_gap^2 + 3 n_gap] scratch */
-    double vz[WR_STRETCH_MAX_WHEELS]; /* the vehicle's staged wheels */
     int *gap_piv;           /* [2 n_gap] scratch */
+    double vz[WR_STRETCH_MAX_WHEELS]; /* the vehicle's staged wheels */
 };
 
 /* stretch_mesh.c: the attachments of the layout (as wr_finite places them)
