@@ -54,6 +54,7 @@
 #define WR_FINITE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "wr.h"
 
@@ -78,6 +79,19 @@ typedef struct wr_finite_end {
                               Read (copied) by create, never freed by libwr */
 } wr_finite_end;
 
+/** A sleeper whose ballast is a unilateral contact with a gap (the real
+ *  hanging sleeper).  The ballast carries no tension, and touches the
+ *  sleeper only once the sleeper has moved down by `gap` from its unloaded
+ *  position (the track's own weight is not modelled: gap = 0 is a ballast
+ *  in contact at rest that lets go as soon as it would pull).  Only the
+ *  time-domain stretch (wr_stretch.h) models it: a unilateral contact is
+ *  not linear, so wr_finite_create refuses a layout that has any. */
+typedef struct wr_ballast_gap {
+    double x;   /* the sleeper's position, m: a layout attachment of kind
+                   sleeper within 1e-6 m */
+    double gap; /* m, >= 0, finite */
+} wr_ballast_gap;
+
 /** Configuration of a finite stretch (plain values; filled by
  *  wr_finite_config_init, then edited).  create copies everything,
  *  including the attachment array. */
@@ -95,6 +109,9 @@ typedef struct wr_finite_config {
                                to 20 kHz: 0.76 m for the Table 1 rail) */
     size_t max_sources;     /* sources per solve batch (workspace size);
                                0 = 32 */
+    size_t n_gaps;          /* unilateral ballasts (wr_stretch only; this
+                               solver refuses n_gaps > 0) */
+    const wr_ballast_gap *gaps; /* n_gaps entries, read by create */
 } wr_finite_config;
 
 /** Fill cfg with the Table 1 rail, an empty stretch (x_start = x_end = 0,
@@ -116,6 +133,20 @@ WR_API void wr_finite_config_init(wr_finite_config *cfg);
 WR_API int wr_finite_config_periodic(wr_finite_config *cfg, const wr_track_config *track,
                                      int first_cell, int n_cells, wr_attachment *buf,
                                      size_t buf_len, wr_error *err);
+
+/** Sleeper positions with random spacing from a seed (a layout's random
+ *  region): x[0] = x_start, x[k+1] = x[k] + spacing + std z_k, z_k
+ *  standard normal draws truncated at 3 (redrawn beyond; Box-Muller on
+ *  wr_rng seeded with `seed`, wr_roughness.h), while x[k] <= x_end -
+ *  (spacing - 3 std), so that a sleeper at x_end is no closer than the
+ *  shortest gap.  All m.  Deterministic: the same arguments give the same
+ *  positions.  *n = the count (also when cap is too small); x (cap values,
+ *  may be NULL when cap = 0) receives the first min(cap, *n).
+ *  @return WR_OK, or WR_EINVAL (x_start >= x_end or not finite, spacing
+ *  <= 0, std < 0 or >= spacing / 3, cap < *n) naming the values. */
+WR_API int wr_finite_random_spacing(double x_start, double x_end, double spacing, double std,
+                                    uint64_t seed, size_t cap, double *x, size_t *n,
+                                    wr_error *err);
 
 typedef struct wr_finite wr_finite;
 

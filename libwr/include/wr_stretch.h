@@ -61,7 +61,12 @@
  * of a step are solved by Newton's method on the compressions (one wheel:
  * the scalar root of the contact stepper).  Start: static equilibrium of
  * the wheels at rest on the stretch at x0 (WR_START_STATIC) or unloaded
- * touching (WR_START_REST).  Fixed-point forces (a shaker, a harmonic
+ * touching (WR_START_REST).  A vehicle (cfg.vehicle, any wr_vehicle_ops
+ * model) may replace the rigid wheels' dynamics: its predicted wheels and
+ * instantaneous compliance enter the contact equations.  A layout's
+ * ballast gaps (wr_finite_config.gaps) make those sleepers' ballasts
+ * unilateral contacts, solved with the wheels each step (docs/stretch.md,
+ * "A hanging sleeper with a gap").  Fixed-point forces (a shaker, a harmonic
  * load) may be applied at any step, with or without wheels.
  *
  * Outputs.  Per step and wheel: contact force, rail under the wheel, wheel
@@ -118,6 +123,13 @@ typedef struct wr_stretch_config {
     int start;               /* a wr_start: WR_START_STATIC (default) or WR_START_REST */
     int n_wheels;            /* 0 .. WR_STRETCH_MAX_WHEELS */
     wr_stretch_wheel wheel[WR_STRETCH_MAX_WHEELS];
+    /* NULL: independent rigid wheels.  Else a vehicle (wr_train.h, e.g.
+     * wr_vehicle_linear_model at this dt) whose `wheels` are the n_wheels
+     * wheels: it replaces their masses and static loads (the static start
+     * holds its wheels at z = 0 for their loads), and the stretch drives it
+     * through its operations.  The caller keeps the model, which must
+     * outlive the stretch and serve no other stepper meanwhile. */
+    const struct wr_vehicle_model *vehicle;
 } wr_stretch_config;
 
 /** Defaults: wr_finite_config_init's layout (set x_end and the

@@ -37,6 +37,8 @@ docs/finite_layout.md; examples/layouts/hanging_sleeper.toml is an example.
     # law_pad = "prony"        #   law with the track file's keys (law_pad,
     # k_branch_pad = [...]     #   k_branch_pad, tau_branch_pad, c_pad, ...):
     # tau_branch_pad = [...]   #   without law_pad they change the current law
+    # ballast_gap = 1e-3       # a sleeper's ballast as a unilateral contact
+                               #   with this gap (m; time domain only)
 
     [[attachment]]             # optional: extra attachments, absolute x (m)
     kind = "damper"            #   with every key of the kind (as in a track file)
@@ -45,6 +47,13 @@ docs/finite_layout.md; examples/layouts/hanging_sleeper.toml is an example.
 
     [rail]                     # optional: rail of the stretch (default: the
                                #   track's rail, else Table 1); keys as [track.rail]
+
+    [[random_spacing]]         # optional, with bays: the attachments filled
+    x_start = 3.0              #   in [x_start, x_end) replaced by the track's
+    x_end = 12.0               #   sleeper at random positions: gaps spacing +
+    spacing = 0.6              #   spacing_std z (m, z standard normal within
+    spacing_std = 0.03         #   +-3), libwr's generator from seed (an
+    seed = 1                   #   integer >= 0): the same file, the same track
 
 Unknown keys, missing keys and wrong types raise WrValueError naming the key.
 """
@@ -55,16 +64,19 @@ import tomllib
 
 from . import errors
 from ._native import lib
-from .finite import END_KINDS, FiniteTrack, fill_periodic
+from .finite import END_KINDS, FiniteTrack, fill_periodic, random_spacing
 from .laws import LAW_COLUMNS, LAW_PARAMS, LAWS, Law
 from .track import (KIND_COLUMNS, KIND_FIELDS, KIND_SPRINGS, RAIL_SCALARS, Attachment, Rail,
                     Track, spring_names)
 from .trackfile import parse_track, read_bytes, show
 
-TOP_KEYS = {"name", "track", "stretch", "ends", "modify", "attachment", "rail"}
+TOP_KEYS = {"name", "track", "stretch", "ends", "modify", "attachment", "rail",
+            "random_spacing"}
+RANDOM_KEYS = {"x_start", "x_end", "spacing", "spacing_std", "seed"}
 STRETCH_KEYS = {"bays", "first_bay", "x_start", "x_end", "max_element"}
 END_NAMES = ("periodic",) + tuple(END_KINDS)
 AT_TOL = 1e-6  # m
+GAP_KEY = "ballast_gap"  # a sleeper's unilateral ballast (m), time domain only
 
 
 def _fail(path, msg):
@@ -258,8 +270,19 @@ def _rail(path, tab):
     return Rail(**{k: _number(path, "rail", k, v) for k, v in tab.items()})
 
 
-def _modifications(path, items, filled):
-    """[[modify]] tables -> {index: changes or None} over the filled list."""
+def _gap(path, where, kind, value) -> float:
+    """A ballast_gap key: a sleeper's only, a finite number >= 0 (m)."""
+    if kind != "sleeper":
+        _fail(path, f"{where}.{GAP_KEY}: a {kind} has no ballast (only a sleeper takes a gap)")
+    gap = _number(path, where, GAP_KEY, value)
+    if gap < 0:
+        _fail(path, f"{where}.{GAP_KEY} = {value!r} m: must be >= 0")
+    return gap
+
+
+def _modifications(path, items, filled, gaps):
+    """[[modify]] tables -> {index: changes or None} over the filled list;
+    their ballast gaps into gaps {index: gap}."""
     out = {}
     for i, item in enumerate(items):
         where = f"modify[{i}]"
@@ -277,10 +300,16 @@ def _modifications(path, items, filled):
                 _fail(path, f"{where}.at = {at!r} m: no attachment of the stretch there "
                       f"(within {AT_TOL:g} m)")
             idx = hits[0]
-        if idx in out:
+        if idx in out or idx in gaps:
             _fail(path, f"{where}: attachment {idx} (x = {filled[idx].x:g} m) is modified twice")
         att = filled[idx]
         changes = {k: v for k, v in item.items() if k not in ("index", "at")}
+        if GAP_KEY in changes:
+            gaps[idx] = _gap(path, where, att.kind, changes.pop(GAP_KEY))
+            if "remove" in changes:
+                _fail(path, f"{where}: remove = true cannot be combined with {GAP_KEY}")
+            if not changes:
+                continue
         if "remove" in changes:
             if changes["remove"] is not True:
                 _fail(path, f"{where}.remove = {changes['remove']!r}: expected true")
@@ -310,6 +339,41 @@ def _modified(path, where, att, changes) -> Attachment:
     for spring, law in laws.items():
         new = new.with_law(spring, law)
     return new
+
+
+def _random_regions(path, items, track, atts, modified):
+    """The filled attachments with each [[random_spacing]] region's replaced
+    by the track's sleeper at random positions (wr_finite_random_spacing).
+    An attachment a [[modify]] selects may not lie in a region."""
+    sleepers = [a for a in track.attachments if a.kind == "sleeper"]
+    spans = []
+    for i, item in enumerate(items):
+        where = f"random_spacing[{i}]"
+        _unknown(path, where, item, RANDOM_KEYS)
+        missing = RANDOM_KEYS - set(item)
+        if missing:
+            _fail(path, f"missing key(s) in {where}: {_keys(missing)}")
+        if not sleepers:
+            _fail(path, f"{where}: the track's cell has no sleeper to place")
+        lo, hi = (_number(path, where, k, item[k]) for k in ("x_start", "x_end"))
+        seed = item["seed"]
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+            _fail(path, f"{where}.seed = {item['seed']!r}: expected an integer in [0, 2^64)")
+        for a, b in spans:
+            if lo < b and a < hi:
+                _fail(path, f"{where}: [{lo:g}, {hi:g}) m overlaps another region [{a:g}, {b:g})")
+        for x in modified:
+            if lo <= x < hi:
+                _fail(path, f"{where}: [{lo:g}, {hi:g}) m replaces the attachment at x = {x:g} m "
+                      "that a [[modify]] changes")
+        spans.append((lo, hi))
+        try:
+            xs = random_spacing(lo, hi, _number(path, where, "spacing", item["spacing"]),
+                                _number(path, where, "spacing_std", item["spacing_std"]), seed)
+        except errors.WrError as e:
+            raise type(e)(f"{path}: {where}: {e}", e.status) from None
+        atts = [a for a in atts if not lo <= a.x < hi] + [sleepers[0].with_x(float(x)) for x in xs]
+    return sorted(atts, key=lambda a: a.x)
 
 
 def _toml(text: str, path):
@@ -374,8 +438,12 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
             _fail(path, f"stretch.bays = {bays}: must be >= 1")
         first = _integer(path, "stretch", "first_bay", st.get("first_bay", 0))
         filled = fill_periodic(track, bays, first)
-        mods = _modifications(path, modify_items, filled)
+        gapped = {}
+        mods = _modifications(path, modify_items, filled, gapped)
         atts = fill_periodic(track, bays, first, mods)
+        gaps = [((mods[i] if i in mods else filled[i]).x, g) for i, g in sorted(gapped.items())]
+        atts = _random_regions(path, _array_of_tables(path, data, "random_spacing"), track, atts,
+                               [filled[i].x for i in set(mods) | set(gapped)])
         x_start, x_end = first * track.bay, (first + bays) * track.bay
     else:
         if "first_bay" in st:
@@ -386,10 +454,16 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
         if modify_items:
             _fail(path, "[[modify]] needs stretch.bays (it changes the filled attachments); "
                   "list attachments with [[attachment]] instead")
+        if "random_spacing" in data:
+            _fail(path, "[[random_spacing]] needs stretch.bays (it places the track's sleeper)")
         x_start = _number(path, "stretch", "x_start", st["x_start"])
         x_end = _number(path, "stretch", "x_end", st["x_end"])
-        atts = []
+        atts, gaps = [], []
     for i, item in enumerate(_array_of_tables(path, data, "attachment")):
+        if GAP_KEY in item:
+            item = dict(item)
+            gaps.append((_number(path, f"attachment[{i}]", "x", item.get("x")),
+                         _gap(path, f"attachment[{i}]", item.get("kind"), item.pop(GAP_KEY))))
         atts.append(parse_attachment(path, f"attachment[{i}]", item))
 
     ends = _table(path, data, "ends")
@@ -407,7 +481,7 @@ def parse_layout(text, path="<layout>", track: Track | None = None) -> FiniteTra
             sides[side] = kind
     try:
         return FiniteTrack(rail, atts, x_start, x_end, left=sides["left"], right=sides["right"],
-                           max_element=max_element, name=name or str(path))
+                           max_element=max_element, name=name or str(path), ballast_gaps=gaps)
     except errors.WrError as e:
         raise type(e)(f"{path}: {e}", e.status) from None
 

@@ -12,6 +12,10 @@ typedef struct wr_finite_end {
     wr_track_config track;
 } wr_finite_end;
 
+typedef struct wr_ballast_gap {
+    double x, gap;
+} wr_ballast_gap;
+
 typedef struct wr_finite_config {
     wr_rail rail;
     double x_start, x_end;
@@ -20,12 +24,17 @@ typedef struct wr_finite_config {
     wr_finite_end left, right;
     double max_element;
     size_t max_sources;
+    size_t n_gaps;
+    const wr_ballast_gap *gaps;
 } wr_finite_config;
 
 void wr_finite_config_init(wr_finite_config *cfg);
 int wr_finite_config_periodic(wr_finite_config *cfg, const wr_track_config *track,
                               int first_cell, int n_cells, wr_attachment *buf,
                               size_t buf_len, wr_error *err);
+
+int wr_finite_random_spacing(double x_start, double x_end, double spacing, double std,
+                             uint64_t seed, size_t cap, double *x, size_t *n, wr_error *err);
 
 typedef struct wr_finite wr_finite;
 wr_finite *wr_finite_create(const wr_finite_config *cfg, wr_error *err);
