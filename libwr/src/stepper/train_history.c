@@ -35,16 +35,6 @@ static double dot1(const double *a, const float *af, const double *b, int m)
     return dot_body(a, af, b, m);
 }
 
-/* Several wheels: also an AVX2/FMA clone chosen at load time (the last bits
- * may then differ between machines, never between runs on one). */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-#endif
-static double dotn(const double *a, const float *af, const double *b, int m)
-{
-    return dot_body(a, af, b, m);
-}
-
 /* Each step reads one row of every pair's table, and a row comes back only
  * P steps later: for several wheels the tables (tens of MB) stream from
  * memory at every step.  So the steps are taken in cycles of blk P: at a
@@ -85,7 +75,7 @@ static double pair_sum(const wr_train *t, int ij, int j, size_t row, size_t ir, 
     row += (size_t)from;
     const double *a = t->tab.krevf[ij] ? NULL : t->tab.krev[ij] + row;
     const float *af = t->tab.krevf[ij] ? t->tab.krevf[ij] + row : NULL;
-    return t->N == 1 ? dot1(a, af, ring, to - from) : dotn(a, af, ring, to - from);
+    return dot1(a, af, ring, to - from);
 }
 
 /* How many leading entries of pair ij's reversed row have lags k > v P. */
@@ -96,8 +86,9 @@ static int older(const wr_train *t, int ij, int v)
 }
 
 /* h_i of the current step (phase p) into t->ws.h; at a first visit also the
- * cycle's later visits' sums over the forces known now. */
-void wr__train_history_sums(wr_train *t, int p)
+ * cycle's later visits' sums over the forces known now.  The single-wheel
+ * stepper's path: one product per pair, its sums unchanged. */
+static void history_one(wr_train *t, int p)
 {
     int N = t->N, P = t->P, i, j, v;
     size_t steps = t->steps, cyc = (size_t)t->hist.blk * P, ir = steps % t->hist.Lr;
@@ -125,6 +116,90 @@ void wr__train_history_sums(wr_train *t, int p)
         }
         t->ws.h[i] = h;
     }
+}
+
+/* Several wheels: the pairs (i0, j) and (i1, j) (R = 1 or 2, equal lags)
+ * against wheel j's forces together, and at a first visit the row against
+ * the windows of up to four visits in one pass (wr__train_dots): entries
+ * [0, n_v) serve visit v, n_v decreasing, so the pass is cut in segments
+ * where the first w windows are live. */
+static void batch_sums(wr_train *t, int p, const int *is, int R, int j)
+{
+    int N = t->N, P = t->P, ij = is[0] * N + j, c = t->tab.cnt[ij], r, v, g, w;
+    size_t Lr = t->hist.Lr, cyc = (size_t)t->hist.blk * P, steps = t->steps;
+    int u = (int)(steps % cyc), visit = u / P, nw = visit ? 1 : t->hist.blk;
+    const double *ring = t->hist.ring + (size_t)j * 2 * Lr + (Lr - (size_t)t->tab.k2[ij]);
+    train_row rows[2], seg[2];
+    for (r = 0; r < R; r++) {
+        int ab = is[r] * N + j;
+        size_t row = (size_t)((p + t->tab.shift[ab]) % P) * c;
+        rows[r].d = t->tab.krevf[ab] ? NULL : t->tab.krev[ab] + row;
+        rows[r].f = t->tab.krevf[ab] ? t->tab.krevf[ab] + row : NULL;
+    }
+    for (g = 0; g < nw; g += 4) { /* visits g .. g + 3 */
+        const double *win[4];
+        double out[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        int n[4], live = 0, from = visit ? older(t, ij, visit) : 0;
+        for (v = 0; v < 4 && g + v < nw; v++) {
+            n[v] = visit ? c : g + v ? older(t, ij, g + v) : c;
+            live += n[v] > from;
+            win[v] = ring + (steps + (size_t)(g + v) * P) % Lr;
+        }
+        for (w = live; w >= 1; w--) { /* entries [from, n[w - 1]): windows 0 .. w - 1 */
+            const double *ws[4];
+            if (n[w - 1] <= from)
+                continue;
+            for (r = 0; r < R; r++) {
+                seg[r].d = rows[r].d ? rows[r].d + from : NULL;
+                seg[r].f = rows[r].f ? rows[r].f + from : NULL;
+            }
+            for (v = 0; v < w; v++)
+                ws[v] = win[v] + from;
+            wr__train_dots(seg, R, ws, w, n[w - 1] - from, out);
+            from = n[w - 1];
+        }
+        for (r = 0; r < R; r++)
+            for (v = 0; v < 4 && g + v < nw; v++) {
+                if (g + v == 0)
+                    t->ws.h[is[r]] += out[r * 4 + v];
+                else
+                    t->hist.pend[(size_t)is[r] * cyc + u + (size_t)(g + v) * P] += out[r * 4 + v];
+            }
+    }
+}
+
+static void history_many(wr_train *t, int p)
+{
+    int N = t->N, P = t->P, i, j, v;
+    size_t cyc = (size_t)t->hist.blk * P;
+    int u = (int)(t->steps % cyc), visit = u / P;
+    for (i = 0; i < N; i++) {
+        double *pend = t->hist.pend + (size_t)i * cyc;
+        t->ws.h[i] = visit ? pend[u] : 0.0;
+        if (visit == 0)
+            for (v = 1; v < t->hist.blk; v++)
+                pend[u + v * P] = 0.0;
+    }
+    for (j = 0; j < N; j++)
+        for (i = 0; i < N; i++) {
+            int is[2], R = 1, a = i * N + j, b = (i + 1) * N + j;
+            if (t->tab.cnt[a] <= 0)
+                continue;
+            is[0] = i;
+            if (i + 1 < N && t->tab.cnt[b] == t->tab.cnt[a] && t->tab.k2[b] == t->tab.k2[a]) {
+                is[1] = ++i;
+                R = 2;
+            }
+            batch_sums(t, p, is, R, j);
+        }
+}
+
+void wr__train_history_sums(wr_train *t, int p)
+{
+    if (t->N == 1)
+        history_one(t, p);
+    else
+        history_many(t, p);
 }
 
 int wr__train_history_blocks(wr_train *t, int blk)

@@ -1,0 +1,127 @@
+/* train_dots.c — the several-wheel history sums' inner product: up to two
+ * table rows against up to four windows of one wheel's past forces in one
+ * pass, so that each row entry loaded (and widened from single precision)
+ * serves up to four products and each force up to two.  A plain C path,
+ * and on x86-64 an AVX2/FMA one chosen at run time; the two agree to
+ * rounding (the order of the sums differs), each is deterministic.  The
+ * single-wheel stepper never comes here (its sums stay bit-identical). */
+#include "stepper/train_internal.h"
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WR_NO_SIMD)
+#define TRAIN_DOTS_AVX2 1
+#include <immintrin.h>
+#endif
+
+/* sum_e row[e] win[e] with eight partial sums (vectorises without FMA or
+ * reassociation on any target). */
+static double plain_dot(const train_row *r, const double *w, int m)
+{
+    double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    int e = 0, l;
+    if (r->f) {
+        for (; e + 8 <= m; e += 8)
+            for (l = 0; l < 8; l++)
+                acc[l] += (double)r->f[e + l] * w[e + l];
+        for (; e < m; e++)
+            acc[0] += (double)r->f[e] * w[e];
+    } else {
+        for (; e + 8 <= m; e += 8)
+            for (l = 0; l < 8; l++)
+                acc[l] += r->d[e + l] * w[e + l];
+        for (; e < m; e++)
+            acc[0] += r->d[e] * w[e];
+    }
+    return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+}
+
+#ifdef TRAIN_DOTS_AVX2
+/* Four entries of a row from e, widened to double. */
+__attribute__((target("avx2,fma"), always_inline)) static inline __m256d
+row4(const train_row *r, int single, int e)
+{
+    return single ? _mm256_cvtps_pd(_mm_loadu_ps(r->f + e)) : _mm256_loadu_pd(r->d + e);
+}
+
+/* R rows (single precision: s0, s1) against W windows, U groups of four
+ * entries per iteration (R W U independent FMA chains); constant R, W, U,
+ * s0, s1 after inlining, so the accumulators live in registers. */
+__attribute__((target("avx2,fma"), always_inline)) static inline void
+dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *win, int W, int U,
+            int m, double *out)
+{
+    __m256d acc[2][4][4];
+    double lane[4];
+    int e = 0, r, v, u;
+    for (r = 0; r < R; r++)
+        for (v = 0; v < W; v++)
+            for (u = 0; u < U; u++)
+                acc[r][v][u] = _mm256_setzero_pd();
+    for (; e + 4 * U <= m; e += 4 * U)
+        for (u = 0; u < U; u++) {
+            __m256d a0 = row4(&rows[0], s0, e + 4 * u), a1 = R > 1 ? row4(&rows[1], s1, e + 4 * u) : a0;
+            for (v = 0; v < W; v++) {
+                __m256d x = _mm256_loadu_pd(win[v] + e + 4 * u);
+                acc[0][v][u] = _mm256_fmadd_pd(a0, x, acc[0][v][u]);
+                if (R > 1)
+                    acc[1][v][u] = _mm256_fmadd_pd(a1, x, acc[1][v][u]);
+            }
+        }
+    for (r = 0; r < R; r++)
+        for (v = 0; v < W; v++) {
+            int k;
+            __m256d s = acc[r][v][0];
+            double tail = 0;
+            for (u = 1; u < U; u++)
+                s = _mm256_add_pd(s, acc[r][v][u]);
+            _mm256_storeu_pd(lane, s);
+            for (k = e; k < m; k++)
+                tail += (rows[r].f ? (double)rows[r].f[k] : rows[r].d[k]) * win[v][k];
+            out[r * 4 + v] += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + tail;
+        }
+}
+
+/* The instances: enough chains to hide the FMA latency, few enough for the
+ * sixteen registers. */
+#define DOTS_W(R, s0, s1)                                                                          \
+    switch (W) {                                                                                   \
+    case 1: dots_avx2_k(rows, R, s0, s1, win, 1, 4, m, out); break;                                \
+    case 2: dots_avx2_k(rows, R, s0, s1, win, 2, R == 1 ? 4 : 2, m, out); break;                   \
+    case 3: dots_avx2_k(rows, R, s0, s1, win, 3, R == 1 ? 2 : 1, m, out); break;                   \
+    default: dots_avx2_k(rows, R, s0, s1, win, 4, R == 1 ? 2 : 1, m, out); break;                  \
+    }
+
+__attribute__((target("avx2,fma"))) static void dots_avx2(const train_row *rows, int R,
+                                                          const double *const *win, int W, int m,
+                                                          double *out)
+{
+    int s0 = rows[0].f != NULL, s1 = R > 1 && rows[1].f != NULL;
+    if (R == 1) {
+        if (s0)
+            DOTS_W(1, 1, 0)
+        else
+            DOTS_W(1, 0, 0)
+    } else if (s0 && s1)
+        DOTS_W(2, 1, 1)
+    else if (s0)
+        DOTS_W(2, 1, 0)
+    else if (s1)
+        DOTS_W(2, 0, 1)
+    else
+        DOTS_W(2, 0, 0)
+}
+#undef DOTS_W
+#endif
+
+void wr__train_dots(const train_row *rows, int R, const double *const *win, int W, int m, double *out)
+{
+    int r, v;
+#ifdef TRAIN_DOTS_AVX2
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+        dots_avx2(rows, R, win, W, m, out);
+        return;
+    }
+#endif
+    for (r = 0; r < R; r++)
+        for (v = 0; v < W; v++)
+            out[r * 4 + v] += plain_dot(&rows[r], win[v], m);
+}
