@@ -31,6 +31,7 @@
 #include "timedomain/kernel_creep.h"
 #include "timedomain/kernel_phase.h"
 #include "timedomain/kernel_product.h"
+#include "timedomain/kernel_queue.h"
 #include "receptance/periodic_internal.h"
 #include "track/track_internal.h"
 
@@ -89,18 +90,23 @@ typedef struct build {
     double *cfix;         /* [P] the correction C_p */
     wr_periodic **solvers; /* one per worker */
     int *status;          /* per worker: first error met */
+    wr__queue queue;      /* the parallel step's items (kernel_queue.h) */
 } build;
 
 static double omega_of(const build *b, size_t f) { return wr__inversion_omega(&b->inv, f); }
 
-/* Worker: Bloch separable data for the chunk's frequencies (round-robin). */
+/* Worker: Bloch separable data for the chunk's frequencies, each taken
+ * from the queue (the solver's result does not depend on which worker's
+ * solver computes it: tables identical on any thread count). */
 static void task_waves(void *ctx, int w, int nw)
 {
     build *b = ctx;
-    size_t i;
-    for (i = (size_t)w; i < b->nf; i += (size_t)nw) {
-        int st = wr__periodic_bloch_at(b->solvers[w], omega_of(b, b->f0 + i), (size_t)b->P, b->pos,
-                                       b->R + i * b->P, b->S + i * b->P, b->lam[i]);
+    int i;
+    (void)nw;
+    while ((i = wr__queue_next(&b->queue)) >= 0) {
+        int st = wr__periodic_bloch_at(b->solvers[w], omega_of(b, b->f0 + (size_t)i), (size_t)b->P,
+                                       b->pos, b->R + (size_t)i * b->P, b->S + (size_t)i * b->P,
+                                       b->lam[i]);
         if (st) {
             /* stop here: a later success on this solver would clear its
              * message, which create reports */
@@ -130,13 +136,13 @@ static void creep_rows(build *b, size_t i, double om, int lo, int hi)
     }
 }
 
-/* Worker: rows of A (and the half-hat column k = 0) for its rows p, and
- * the columns of C for its source phases q (all n of each q). */
-static void task_factors(void *ctx, int w, int nw)
+/* Rows of A (and the half-hat column k = 0) for rows p in [lo, hi), and
+ * the columns of C for source phases q in the same range (all n of each
+ * q).  e^{-i w q dt} is the conjugate of e^{i w q dt}, bit for bit (cos
+ * even, sin odd): one cexp serves both. */
+static void factor_rows(build *b, int lo, int hi)
 {
-    build *b = ctx;
-    int P = b->P, ncol = b->ncol, R2 = 2 * (int)b->nf, p, q, n;
-    int lo = (int)((long)P * w / nw), hi = (int)((long)P * (w + 1) / nw);
+    int P = b->P, ncol = b->ncol, R2 = 2 * (int)b->nf, q, n;
     double wgt = b->inv.dw / WR_PI;
     size_t i;
     for (i = 0; i < b->nf; i++) {
@@ -147,29 +153,38 @@ static void task_factors(void *ctx, int w, int nw)
         for (j = 0; j < 2; j++)
             L[j] = b->lam[i][j] * cexp(I * (om * P * b->dt));
         for (q = lo; q < hi; q++) {
-            wr_cplx eq = cexp(-I * (om * q * b->dt));
+            wr_cplx ep = cexp(I * (om * q * b->dt)), eq = conj(ep), e = ep * hat, gpp = 0;
             for (j = 0; j < 2; j++) {
                 double *cr = b->Cr + (size_t)(2 * i + j) * ncol, *ci = b->Ci + (size_t)(2 * i + j) * ncol;
-                wr_cplx v = b->S[i * P + q][j] * eq;
+                wr_cplx v = b->S[i * P + q][j] * eq, a = b->R[i * P + q][j] * e;
                 for (n = 0; n <= b->nmax; n++) {
                     cr[q + n * P] = creal(v);
                     ci[q + n * P] = cimag(v);
                     v *= L[j];
                 }
+                b->Ar[(size_t)q * R2 + 2 * i + j] = creal(a);
+                b->Ai[(size_t)q * R2 + 2 * i + j] = cimag(a);
+                gpp += b->R[i * P + q][j] * b->S[i * P + q][j];
             }
-        }
-        for (p = lo; p < hi; p++) {
-            wr_cplx e = cexp(I * (om * p * b->dt)) * hat, gpp = 0;
-            for (j = 0; j < 2; j++) {
-                wr_cplx a = b->R[i * P + p][j] * e;
-                b->Ar[(size_t)p * R2 + 2 * i + j] = creal(a);
-                b->Ai[(size_t)p * R2 + 2 * i + j] = cimag(a);
-                gpp += b->R[i * P + p][j] * b->S[i * P + p][j];
-            }
-            b->k0[p] += creal(gpp * half);
+            b->k0[q] += creal(gpp * half);
         }
         if (b->creep)
             creep_rows(b, i, om, lo, hi);
+    }
+}
+
+/* Worker: blocks of FACTOR_ROWS rows from the queue (each row's sums over
+ * the frequencies run in order in one block: bit-identical). */
+#define FACTOR_ROWS 8
+static void task_factors(void *ctx, int w, int nw)
+{
+    build *b = ctx;
+    int blk;
+    (void)w;
+    (void)nw;
+    while ((blk = wr__queue_next(&b->queue)) >= 0) {
+        int lo = blk * FACTOR_ROWS, hi = lo + FACTOR_ROWS < b->P ? lo + FACTOR_ROWS : b->P;
+        factor_rows(b, lo, hi);
     }
 }
 
@@ -474,10 +489,13 @@ static int frequency_sum(build *b, wr_error *err)
     int st;
     for (b->f0 = 0; b->f0 < b->inv.N; b->f0 += (size_t)b->chunk) {
         b->nf = (b->inv.N - b->f0 < (size_t)b->chunk) ? b->inv.N - b->f0 : (size_t)b->chunk;
-        wr__parallel(b->threads, task_waves, b);
+        wr__parallel(wr__queue_init(&b->queue, (int)b->nf, b->threads), task_waves, b);
+        wr__queue_destroy(&b->queue);
         if ((st = workers_status(b, err)))
             return st;
-        wr__parallel(b->threads, task_factors, b);
+        wr__parallel(wr__queue_init(&b->queue, (b->P + FACTOR_ROWS - 1) / FACTOR_ROWS, b->threads),
+                     task_factors, b);
+        wr__queue_destroy(&b->queue);
         product_chunk(b);
     }
     return WR_OK;

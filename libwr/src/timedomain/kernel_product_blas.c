@@ -17,6 +17,7 @@
 #include <pthread.h>
 
 #include "timedomain/kernel_product.h"
+#include "timedomain/kernel_queue.h"
 #include "common/wr_common.h"
 
 /* The Fortran BLAS interface (BLIS's BLAS layer, OpenBLAS, the reference BLAS). */
@@ -38,45 +39,30 @@ static void do_block(const wr__product *pr, int blk)
     dgemm_("N", "N", &m, &n, &k, &minus, pr->Ci + c0, &ldc, pr->Ai, &lda, &one, pr->out + c0, &ldo);
 }
 
-/* The blocks go to whichever worker is free (a busy core then costs less
- * than a static split would); which worker does a block does not change
- * its arithmetic. */
+/* The blocks go to whichever worker is free (kernel_queue.h); which
+ * worker does a block does not change its arithmetic. */
 typedef struct blas_job {
     const wr__product *pr;
-    pthread_mutex_t lock;
-    int next, nblk;
+    wr__queue queue;
 } blas_job;
 
 static void task_blas(void *ctx, int w, int nw)
 {
     blas_job *job = ctx;
+    int blk;
     (void)w;
     (void)nw;
-    for (;;) {
-        int blk;
-        pthread_mutex_lock(&job->lock);
-        blk = job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (blk >= job->nblk)
-            break;
+    while ((blk = wr__queue_next(&job->queue)) >= 0)
         do_block(job->pr, blk);
-    }
 }
 
 void wr__product_blas(int threads, const wr__product *pr)
 {
     blas_job job;
-    int blk;
     if (pr->rows < 1 || pr->ncol < 1 || pr->inner < 1)
         return;
     job.pr = pr;
-    job.next = 0;
-    job.nblk = (pr->ncol + BLOCK - 1) / BLOCK;
-    if (threads < 2 || pthread_mutex_init(&job.lock, NULL)) {
-        for (blk = 0; blk < job.nblk; blk++) /* one worker (or no mutex): in turn */
-            do_block(pr, blk);
-        return;
-    }
+    threads = wr__queue_init(&job.queue, (pr->ncol + BLOCK - 1) / BLOCK, threads);
     wr__parallel(threads, task_blas, &job);
-    pthread_mutex_destroy(&job.lock);
+    wr__queue_destroy(&job.queue);
 }
