@@ -4,12 +4,16 @@
  * beside the single-wheel stepper on the same kernel in the same run; and
  * the build time of the cross tables (the kernel set minus its one
  * wr_kernel_create, on the kernel's threads).  Targets: cross tables
- * < 3 s, stepping < 1 s. */
+ * < 3 s, stepping < 1 s, four wheels within 8x one.  The stepping is timed
+ * in wall and in process CPU time (clock(): what a shared machine's other
+ * jobs take from the core leaves it out, not what they take from the
+ * memory bus); best of 5. */
 #include "bench_timer.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include "wr.h"
 
@@ -18,7 +22,8 @@ int main(void)
     enum { NW = 4, N = 60000 };
     double off[NW] = {0.0, -2.5, -17.5, -20.0}, M[NW * NW] = {0}, f[NW], hz[NW];
     double *r = malloc(sizeof(double) * N * NW), *Q = malloc(sizeof(double) * N * NW);
-    double t_self, t_set, t1 = 1e30, tN = 1e30, t0;
+    double t_self, t_set, t1 = 1e30, tN = 1e30, c1 = 1e30, cN = 1e30, t0;
+    clock_t c0;
     int dof[NW], i, n, rep, P, L, lags_total = 0;
     wr_track_config tc;
     wr_track *t;
@@ -57,7 +62,7 @@ int main(void)
             double x = n * 0.002 + off[i];
             r[n * NW + i] = 2e-6 * sin(2 * 3.14159265 * x / 0.04) + 1e-6 * sin(2 * 3.14159265 * x / 0.27);
         }
-    for (rep = 0; rep < 3; rep++) {
+    for (rep = 0; rep < 5; rep++) {
         wr_contact_config cc;
         wr_contact *c;
         wr_vehicle_config v = {NW, NW, M, NULL, NULL, f, dof};
@@ -66,13 +71,15 @@ int main(void)
         wr_contact_config_init(&cc);
         c = wr_contact_create(K, &cc, NULL);
         t0 = bench_now();
+        c0 = clock();
         wr_contact_run(c, N, r, Q, NULL, NULL);
-        t0 = bench_now() - t0;
-        t1 = fmin(t1, t0);
+        c1 = fmin(c1, (double)(clock() - c0) / CLOCKS_PER_SEC);
+        t1 = fmin(t1, bench_now() - t0);
         t0 = bench_now();
+        c0 = clock();
         wr_train_run(tr, N, r, Q, NULL, NULL);
-        t0 = bench_now() - t0;
-        tN = fmin(tN, t0);
+        cN = fmin(cN, (double)(clock() - c0) / CLOCKS_PER_SEC);
+        tN = fmin(tN, bench_now() - t0);
         wr_contact_destroy(c);
         wr_train_destroy(tr);
     }
@@ -81,8 +88,9 @@ int main(void)
            wr_kernel_set_bytes(s) / 1048576.0);
     printf("kernel set build %.2f s = single-wheel kernel %.2f s + cross tables %.2f s (%d threads)\n",
            t_set, t_self, t_set - t_self, kc.threads);
-    printf("stepping %d steps, one core (best of 3): 1 wheel %.3f s, %d wheels %.3f s (%.1f x)\n", N,
-           t1, NW, tN, tN / t1);
+    printf("stepping %d steps, one core (best of 5): 1 wheel %.3f s, %d wheels %.3f s (%.1f x; "
+           "target <= 8)\n", N, t1, NW, tN, tN / t1);
+    printf("  the same in CPU time: 1 wheel %.3f s, %d wheels %.3f s (%.1f x)\n", c1, NW, cN, cN / c1);
     {
         /* how busy the machine was (the figures scale with it); Linux only */
         FILE *la = fopen("/proc/loadavg", "r");
