@@ -13,28 +13,35 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "wr.h"
 
 /* The kernel at paper resolution; *secs the best of `reps` builds (the
  * machine may be shared: the best is the least disturbed). */
-static wr_kernel *build(const wr_track *t, double fmax, int threads, int reps, double *secs)
+static wr_kernel *build(const wr_track *t, double fmax, int threads, int reps, double *secs,
+                        double *cpu)
 {
     wr_kernel_config kc;
     wr_kernel *k = NULL;
     int rep;
+    double c_best = 1e30;
     wr_kernel_config_init(&kc);
     kc.grid.f_max = fmax;
     kc.threads = threads;
     *secs = 1e30;
     for (rep = 0; rep < reps; rep++) {
         double t0 = bench_now();
+        clock_t c0 = clock();
         wr_kernel_destroy(k);
         k = wr_kernel_create(t, &kc, NULL);
+        c_best = fmin(c_best, (double)(clock() - c0) / CLOCKS_PER_SEC);
         t0 = bench_now() - t0;
         if (t0 < *secs)
             *secs = t0;
     }
+    if (cpu)
+        *cpu = c_best;
     return k;
 }
 
@@ -60,7 +67,7 @@ static void *gemm_run(void *arg)
 
 /* Seconds for C (m x n) = A (m x k) B (k x n) by the serial BLAS, split in
  * column halves over two threads (libwr's default thread count); best of 3. */
-static double dgemm_seconds(int m, int k, int n, int threads)
+static double dgemm_seconds(int m, int k, int n, int threads, double *cpu)
 {
     double *a = malloc((size_t)m * k * sizeof *a), *b = malloc((size_t)k * n * sizeof *b);
     double *c = malloc((size_t)m * n * sizeof *c), best = 1e30;
@@ -76,6 +83,7 @@ static double dgemm_seconds(int m, int k, int n, int threads)
         pthread_t th[2];
         gemm_job job[2];
         double t0 = bench_now();
+        clock_t c0 = clock();
         for (w = 0; w < threads; w++) {
             int n0 = n * w / threads, n1 = n * (w + 1) / threads;
             job[w].m = m;
@@ -90,6 +98,9 @@ static double dgemm_seconds(int m, int k, int n, int threads)
         gemm_run(&job[0]);
         for (w = 1; w < threads; w++)
             pthread_join(th[w], NULL);
+        if (cpu)
+            *cpu = rep ? fmin(*cpu, (double)(clock() - c0) / CLOCKS_PER_SEC)
+                       : (double)(clock() - c0) / CLOCKS_PER_SEC;
         t0 = bench_now() - t0;
         if (t0 < best)
             best = t0;
@@ -209,13 +220,13 @@ int main(void)
     wr_track *t;
     wr_kernel *k1, *k2, *ref;
     wr_kernel_config used;
-    double s1, s2, sr, worst = 0, peak = 0, worst0 = 0;
+    double s1, s2, sr, c1 = 0, worst = 0, peak = 0, worst0 = 0;
     int P, L, i;
     wr_track_config_paper(&c, WR_PAD_STIFF, 0.544, 1);
     t = wr_track_create(&c, NULL);
-    k1 = build(t, 15000, 1, 3, &s1);
-    k2 = build(t, 15000, 2, 3, &s2);
-    ref = build(t, 30000, 2, 1, &sr);
+    k1 = build(t, 15000, 1, 3, &s1, &c1);
+    k2 = build(t, 15000, 2, 3, &s2, NULL);
+    ref = build(t, 30000, 2, 1, &sr, NULL);
     wr_kernel_size(k2, &P, &L, NULL, NULL);
     wr_kernel_get_config(k2, &used);
     for (i = 0; i < P * L; i++) {
@@ -234,11 +245,14 @@ int main(void)
          * inner terms x P (nmax + 1) source columns */
         int nf = (int)ceil(used.grid.f_max * used.grid.period), nmax = (P - 1 + L - 1) / P;
         int inner = 4 * nf, ncol = P * (nmax + 1);
-        double g1 = dgemm_seconds(P, inner, ncol, 1), g2 = dgemm_seconds(P, inner, ncol, 2);
+        double gc1 = 0, g1 = dgemm_seconds(P, inner, ncol, 1, &gc1);
+        double g2 = dgemm_seconds(P, inner, ncol, 2, NULL);
         printf("same-size DGEMM (%d x %d x %d, serial BLAS (BLIS) per thread): %.3f s on 1 thread, "
                "%.3f s on 2\n", P, inner, ncol, g1, g2);
-        printf("kernel build / DGEMM: %.2f on 1 thread, %.2f on 2 threads (target <= 2.5)\n", s1 / g1,
+        printf("kernel build / DGEMM: %.2f on 1 thread, %.2f on 2 threads (target <= 1.5)\n", s1 / g1,
                s2 / g2);
+        printf("  1 thread in CPU time (other jobs' share of the core left out): build %.3f s, "
+               "DGEMM %.3f s, %.2f\n", c1, gc1, c1 / gc1);
     }
 #else
     printf("kernel build / DGEMM: not measured (built without BLAS)\n");
