@@ -1,6 +1,7 @@
 /* train_history.c — the history sums of the N-wheel stepper: the dot
  * products over the past forces (the single-wheel sums bit-identical to the
- * old stepper) and the cycles of visits per phase. */
+ * old stepper; several wheels batched through train_dots.c) and the cycles
+ * of visits per phase. */
 #include <stdlib.h>
 
 #include "stepper/train_internal.h"
