@@ -2,7 +2,7 @@
 finite stretch (wheelrail.stretch, docs/stretch.md) — a transition zone
 (ballast stiffness x4 over 10 m, beside an abrupt step) at a few speeds,
 and a hanging sleeper (examples/layouts/hanging_sleeper.toml with the
-ballast of its sleeper at x = 0 removed) — with what the supports carry.
+ballast of its sleeper at x = 0 removed, or over a 1 mm gap) — with what the supports carry.
 The runs are pool tasks (stretch_cases); the published numbers beside them
 come from reports/stretch_literature.toml."""
 from __future__ import annotations
@@ -51,9 +51,9 @@ def start(ctx):
             jobs[("run", length, v)] = ctx.background(("stretch", "run", length, v),
                                                       sc.transition_run, v, length)
     for v in sorted(set(_speeds(ctx)) | {HANGING_SPEED}):
-        for voided in (False, True):
-            jobs[("hanging", voided, v)] = ctx.background(("stretch", "hanging", voided, v),
-                                                          sc.hanging_run, voided, v)
+        for case in sc.HANGING_CASES:
+            jobs[("hanging", case, v)] = ctx.background(("stretch", "hanging", case, v),
+                                                        sc.hanging_run, case, v)
     return jobs
 
 
@@ -187,14 +187,24 @@ def _literature():
         return tomllib.load(fh)
 
 
-def _neighbours(res, v):
-    """Relative rise (voided / intact - 1) at the sleepers before and after
-    the void: ballast force and sleeper displacement."""
-    a, b = res[("hanging", False, v)], res[("hanging", True, v)]
+#: the hanging cases shown against the intact track: key, legend, colour
+HANGING_SHOWN = (("removed", "ballast removed", "C1"),
+                 ("gap", f"{1e3 * sc.HANGING_GAP:g} mm gap", "C0"))
+
+
+def _neighbours(res, case, v):
+    """Relative rise (hanging / intact - 1) at the sleepers before and
+    after the hanging one: ballast force and sleeper displacement."""
+    a, b = res[("hanging", "intact", v)], res[("hanging", case, v)]
     i = int(np.argmin(np.abs(a["x"] - sc.HANGING_AT)))
     sleepers = [j for j in range(len(a["x"])) if abs(a["x"][j] - a["x"][i]) > 1e-6
                 and abs(abs(a["x"][j] - a["x"][i]) - 0.544) < 1e-3]
     return {k: [b[k][j] / a[k][j] - 1 for j in sleepers] for k in ("ballast_force", "sleeper")}
+
+
+def _span(rise, k="ballast_force"):
+    lo, hi = (f"{100 * v:.0f}" for v in (min(rise[k]), max(rise[k])))
+    return f"{lo} %" if lo == hi else f"{lo}–{hi} %"
 
 
 @figure("S2", "stretch", "A hanging sleeper: each sleeper's ballast force with and without the "
@@ -207,29 +217,32 @@ def fig_hanging(ctx, spec=None):
     d_lit = lit["hanging_sleeper_displacement"]["value"]
     fig, ax = new_figure(1, 2, height=3.6)
     ax = np.asarray(ax).ravel()
-    a, b = res[("hanging", False, HANGING_SPEED)], res[("hanging", True, HANGING_SPEED)]
-    sleeper = np.array([abs((x / 0.544) - round(x / 0.544)) < 1e-6 for x in a["x"]])
-    x = a["x"][sleeper]
-    ax[0].bar(x - 0.1, a["ballast_force"][sleeper] / 1e3, width=0.2, color="0.55", label="intact")
-    ax[0].bar(x + 0.1, b["ballast_force"][sleeper] / 1e3, width=0.2, color="C1",
-              label=f"ballast removed at x = {sc.HANGING_AT:g}")
+    intact = res[("hanging", "intact", HANGING_SPEED)]
+    sleeper = np.array([abs((x / 0.544) - round(x / 0.544)) < 1e-6 for x in intact["x"]])
+    x = intact["x"][sleeper]
+    top = 0.0
+    for off, (label, r, color) in zip((-0.12, 0.0, 0.12),
+                                      (("intact", intact, "0.55"),
+                                       *((lab, res[("hanging", c, HANGING_SPEED)], col)
+                                         for c, lab, col in HANGING_SHOWN))):
+        ax[0].bar(x + off, r["ballast_force"][sleeper] / 1e3, width=0.12, color=color,
+                  label=label if label == "intact" else f"{label} at x = {sc.HANGING_AT:g}")
+        top = max(top, r["ballast_force"][sleeper].max() / 1e3)
     ax[0].set(xlabel="sleeper position x (m)", ylabel="largest ballast force (kN)",
-              xlim=(-3.0, 3.0), ylim=(0, 1.35 * b["ballast_force"][sleeper].max() / 1e3))
+              xlim=(-3.0, 3.0), ylim=(0, 1.45 * top))
     ax[0].legend(fontsize=7, loc="upper left", ncol=2)
-    rise = {v: _neighbours(res, v) for v in speeds}
-    for k, (name, mk) in (("ballast_force", ("ballast force", "o")),
-                          ("sleeper", ("sleeper displacement", "s"))):
+    rise = {(c, v): _neighbours(res, c, v) for c, _, _ in HANGING_SHOWN for v in speeds}
+    for c, lab, col in HANGING_SHOWN:
         for side, ls in ((0, "-"), (1, "--")):
-            ax[1].plot(speeds, [100 * rise[v][k][side] for v in speeds], marker=mk, ls=ls,
-                       label=f"{name}, {'before' if side == 0 else 'after'} the void")
+            ax[1].plot(speeds, [100 * rise[c, v]["ballast_force"][side] for v in speeds],
+                       marker="o", ls=ls, color=col,
+                       label=f"{lab}, {'before' if side == 0 else 'after'} the void")
     ax[1].axhspan(40, 100, color="0.92", zorder=0, lw=0)
     ax[1].axhline(100 * f_lit, color="k", lw=0.8)
-    ax[1].axhline(100 * d_lit, color="k", lw=0.8, ls=":")
-    ax[1].text(speeds[0], 100 * f_lit + 2, f"+{100 * f_lit:.0f} % ballast force (published)",
-               fontsize=6.5)
-    ax[1].text(speeds[0], 100 * d_lit + 2, f"+{100 * d_lit:.0f} % displacement (published)",
-               fontsize=6.5)
-    ax[1].set(xlabel="speed (m/s)", ylabel="neighbour's increase (%)", ylim=(0, 150))
+    ax[1].text(speeds[0], 100 * f_lit + 2, f"+{100 * f_lit:.0f} % ballast force (published, "
+               "1 mm gap)", fontsize=6.5)
+    ax[1].set(xlabel="speed (m/s)", ylabel="neighbour's ballast force increase (%)",
+              ylim=(0, 150))
     ax[1].legend(fontsize=6.5, loc="upper left")
     for a_, t in zip(ax, (f"(a) ballast force at {HANGING_SPEED:g} m/s",
                           "(b) the neighbours against speed")):
@@ -238,33 +251,41 @@ def fig_hanging(ctx, spec=None):
     uri = png_uri(fig)
     rows = []
     for v in speeds:
-        q0, q1 = res[("hanging", False, v)]["q_max"], res[("hanging", True, v)]["q_max"]
-        r = rise[v]
-        rows.append([f"{v:g}", fmt_fixed(q0 / 1e3, 2), fmt_fixed(q1 / 1e3, 2),
-                     *(fmt_fixed(100 * r["ballast_force"][s], 1, signed=True) for s in (0, 1)),
-                     *(fmt_fixed(100 * r["sleeper"][s], 1, signed=True) for s in (0, 1))])
-    rows.append(["published (1 mm gap)", "–", "–", f"+{100 * f_lit:.0f}", f"+{100 * f_lit:.0f}",
+        q0 = res[("hanging", "intact", v)]["q_max"]
+        for c, lab, _ in HANGING_SHOWN:
+            r = rise[c, v]
+            rows.append([f"{v:g}", lab, fmt_fixed(q0 / 1e3, 2),
+                         fmt_fixed(res[("hanging", c, v)]["q_max"] / 1e3, 2),
+                         *(fmt_fixed(100 * r["ballast_force"][s], 1, signed=True) for s in (0, 1)),
+                         *(fmt_fixed(100 * r["sleeper"][s], 1, signed=True) for s in (0, 1))])
+    rows.append(["published", "1 mm gap", "–", "–", f"+{100 * f_lit:.0f}", f"+{100 * f_lit:.0f}",
                  f"+{100 * d_lit:.0f}", f"+{100 * d_lit:.0f}"])
-    hi = rise[speeds[-1]]
+    lo, hi = speeds[0], speeds[-1]
+    free = res[("hanging", "removed", HANGING_SPEED)]
+    sink = float(np.max(np.abs(free["sleeper"][np.argmin(np.abs(free["x"] - sc.HANGING_AT))])))
     summary = (f"Removing one sleeper's ballast raises its neighbours' ballast force by "
-               f"{100 * min(hi['ballast_force']):.0f}–{100 * max(hi['ballast_force']):.0f} % at "
-               f"{speeds[-1]:g} m/s ({100 * min(rise[speeds[0]]['ballast_force']):.0f}–"
-               f"{100 * max(rise[speeds[0]]['ballast_force']):.0f} % at {speeds[0]:g} m/s), "
-               f"beside the +{100 * f_lit:.0f} % published for a 1 mm gap.")
+               f"{_span(rise['removed', hi])} at {hi:g} m/s ({_span(rise['removed', lo])} at "
+               f"{lo:g} m/s); over a {1e3 * sc.HANGING_GAP:g} mm gap that closes under the wheel, "
+               f"by {_span(rise['gap', hi])} at {hi:g} m/s ({_span(rise['gap', lo])} at {lo:g} "
+               f"m/s); published for a 1 mm gap: +{100 * f_lit:.0f} %. Without its ballast the "
+               f"sleeper goes down {1e3 * sink:.1f} mm under the wheel at {HANGING_SPEED:g} m/s, "
+               f"{sink / sc.HANGING_GAP:.1f} times the gap.")
     caption = ("One wheel (smooth rail) over the layout examples/layouts/hanging_sleeper.toml "
-               "(the stiff-pad track with rail dampers, 0.544 m bays) made causal, intact and "
-               f"with the ballast under the sleeper at x = {sc.HANGING_AT:g} removed (it hangs on "
-               "its pad; a ballast that closes a gap under load is the next step), time-domain "
-               f"finite stretch, f_max {sc.F_MAX:g} Hz. (a) The largest ballast force of each "
-               "sleeper. (b) The rise of the ballast force and of the sleeper displacement at the "
-               "two neighbours, against speed, beside the published rises for one hanging sleeper "
-               "with a 1 mm gap (Lundqvist & Dahlberg 2005: +70 % ballast force, +40 % "
-               "displacement; shaded: the 40–100 % often quoted). A complete void carries "
-               "nothing and has no impact of the sleeper on the ballast, so the neighbours "
-               "take its static share plus what the speed adds. " + summary)
+               "(the stiff-pad track with rail dampers, 0.544 m bays) made causal: intact, with "
+               f"the ballast under the sleeper at x = {sc.HANGING_AT:g} removed (it hangs on its "
+               f"pad), and with that ballast unilateral over a {1e3 * sc.HANGING_GAP:g} mm gap "
+               "(no tension; it carries load once the sleeper has gone down by the gap); "
+               f"time-domain finite stretch, f_max {sc.F_MAX:g} Hz. (a) The largest ballast force "
+               "of each sleeper. (b) The rise of the ballast force at the two neighbours against "
+               "speed, beside the published rise for one hanging sleeper with a 1 mm gap "
+               "(Lundqvist & Dahlberg 2005: +70 % ballast force, +40 % displacement; shaded: the "
+               "40–100 % often quoted). How much a gap matters depends on how far the sleeper "
+               "would sink without its ballast: where that is several times the gap, the gap "
+               "closes early in the passage and the sleeper keeps much of its share. One track, "
+               "one gap: the rises are this case's, not a general law. " + summary)
     tables = [Table("Hanging sleeper: contact force and the neighbours' increase",
-                    ["V (m/s)", "peak contact force, intact (kN)", "voided (kN)",
-                     "ballast force, sleeper before (%)", "after (%)",
+                    ["V (m/s)", "hanging sleeper", "peak contact force, intact (kN)",
+                     "hanging (kN)", "ballast force, sleeper before (%)", "after (%)",
                      "sleeper displacement, before (%)", "after (%)"], rows,
                     note="Before / after: the sleepers at x = −0.544 and +0.544 m (the wheel "
                          "travels towards +x). Published: reports/stretch_literature.toml.")]

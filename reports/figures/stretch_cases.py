@@ -1,8 +1,8 @@
 """The runs of the section "Track that is not periodic": one wheel in the
 time domain (wheelrail.stretch, docs/stretch.md) over a transition zone
 (ballast stiffness x4 over 10 m) at a few speeds and over a hanging sleeper
-(its ballast removed), with the supports' envelopes.  Each run is a pool
-task: plain numbers in, plain arrays out.
+(its ballast removed, or over a 1 mm gap), with the supports' envelopes.
+Each run is a pool task: plain numbers in, plain arrays out.
 
 The tracks are causal twins (a hysteretic law has no time-domain model):
 every spring of the publication's track replaced by its constant-loss
@@ -112,10 +112,12 @@ HANGING_AT = 0.0           # m: the voided sleeper
 HANGING_RUN = (-3.4, 3.4)  # m: the wheel's travel, within the file's 20 bays
 
 
+HANGING_GAP = 1e-3         # m: the gap under the hanging sleeper (the literature's case)
+
+
 def remove_ballast(layout, at):
     """`layout` with the sleeper at `at` hanging on its pad: its ballast
-    removed (an oscillator of the same pad, law and mass).  The place where
-    a unilateral ballast with a gap would go instead."""
+    removed (an oscillator of the same pad, law and mass)."""
     atts = []
     for a in layout.attachments:
         if a.kind == "sleeper" and abs(a.x - at) < 1e-6:
@@ -127,24 +129,31 @@ def remove_ballast(layout, at):
                           right=layout.right, name=f"{layout.name}, ballast removed at {at:g} m")
 
 
-#: how the section makes the void: (layout, x) -> the layout with the
-#: sleeper at x hanging.  The hook for a unilateral ballast with a 1 mm gap
-#: in parallel (a ballast that closes under load): a function of the same
-#: signature put here; the figures and their captions name "removed" now.
-VOID = remove_ballast
+def gap_ballast(layout, at, gap=HANGING_GAP):
+    """`layout` with the sleeper at `at` hanging over a gap: its ballast
+    carries no tension and touches once the sleeper has gone down by `gap`
+    (the unilateral ballast of docs/stretch.md)."""
+    return wr.FiniteTrack(layout.rail, layout.attachments, layout.x_start, layout.x_end,
+                          left=layout.left, right=layout.right, ballast_gaps=((at, gap),),
+                          name=f"{layout.name}, a {1e3 * gap:g} mm gap under {at:g} m")
 
 
-def hanging_layouts():
-    """(intact, voided) causal twins of the example file's track."""
+#: the section's hanging-sleeper cases: name -> (layout, x) -> layout
+HANGING_CASES = {"intact": lambda layout, at: layout, "removed": remove_ballast,
+                 "gap": gap_ballast}
+
+
+def hanging_layout(case):
+    """The causal twin of the example file's track, intact or with the
+    sleeper at HANGING_AT hanging (`case` a key of HANGING_CASES)."""
     filed = wr.FiniteTrack.from_toml(HANGING_FILE).causal_twin()
     track = filed.left                      # the file's [track], made causal
     first = int(round(filed.x_start / track.bay))
     bays = int(round(filed.length / track.bay))
     intact = wr.FiniteTrack.from_periodic(track, bays, first_bay=first, name="intact")
-    return intact, VOID(intact, HANGING_AT)
+    return HANGING_CASES[case](intact, HANGING_AT)
 
 
-def hanging_run(voided, speed):
-    """A pool task: the wheel over the intact or the voided stretch."""
-    layout = hanging_layouts()[1 if voided else 0]
-    return _run(layout, float(speed), *HANGING_RUN)
+def hanging_run(case, speed):
+    """A pool task: the wheel over the stretch of one hanging-sleeper case."""
+    return _run(hanging_layout(case), float(speed), *HANGING_RUN)

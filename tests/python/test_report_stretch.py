@@ -33,11 +33,13 @@ def test_hanging_sleeper_figure_sets_the_published_rise_beside_its_own(reports, 
         lit = tomllib.load(fh)
     rows = fig.tables[0].rows
     published = rows[-1]
-    assert published[3] == f"+{100 * lit['hanging_sleeper_ballast_force']['value']:.0f}"
-    assert published[5] == f"+{100 * lit['hanging_sleeper_displacement']['value']:.0f}"
-    # the void loads both neighbours more at every speed run
+    assert published[4] == f"+{100 * lit['hanging_sleeper_ballast_force']['value']:.0f}"
+    assert published[6] == f"+{100 * lit['hanging_sleeper_displacement']['value']:.0f}"
+    # a void, complete or over a gap, loads both neighbours more at every speed run
+    assert {r[1] for r in rows[:-1]} == {"ballast removed", "1 mm gap"}
     for r in rows[:-1]:
-        assert all(float(c.replace("−", "-")) > 0 for c in r[3:7]), r
+        assert all(float(c.replace("−", "-")) > 0 for c in r[4:8]), r
     assert fig.uri.panels == ("a", "b") and "ballast force" in fig.uri.csv
-    # the runs were the section's pool tasks (one per layout and speed)
-    assert {k[:2] for k in ctx._jobs} >= {("stretch", "hanging")}
+    # the runs were the section's pool tasks (one per case and speed)
+    assert {k[2] for k in ctx._jobs if k[:2] == ("stretch", "hanging")} == \
+        {"intact", "removed", "gap"}
