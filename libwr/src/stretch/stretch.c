@@ -193,6 +193,7 @@ void wr_stretch_destroy(wr_stretch *s)
     wr__csc_free(&s->M);
     wr__csc_free(&s->K);
     wr__csc_free(&s->Keff);
+    wr__csc_free(&s->MK);
     for (g = 0; g < ST_MAX_RAILS; g++)
         wr__csc_free(&s->Kg[g]);
     for (j = 0; j < WR_STRETCH_MAX_WHEELS; j++)

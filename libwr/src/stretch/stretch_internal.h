@@ -88,10 +88,18 @@ struct wr_stretch {
     double *bf;             /* [n_br] their forces */
     int n_rb;               /* rail branches */
     st_branch *rb;
-    double *rf;             /* [n_rb][2 n_nodes]: their displacement-like states
-                               q_j (branch force = (k_j / E) K_rail q_j) */
-    double *rsum;           /* [ST_MAX_RAILS][n]: sum_j (k_j/E)(1 - e_j) q_j per
-                               rail group, the next step's history term */
+    double *rf;             /* their displacement-like states q_j (branch force
+                               = (k_j / E) K_rail q_j), group by group, only
+                               on the group's rail dofs:
+                               rf[rf_off[g] + j (rg_hi[g] - rg_lo[g]) + d - rg_lo[g]] */
+    int rg_lo[ST_MAX_RAILS], rg_hi[ST_MAX_RAILS]; /* rail dofs of a group: [lo, hi) */
+    int rb_first[ST_MAX_RAILS], rb_n[ST_MAX_RAILS]; /* its branches in rb */
+    size_t rf_off[ST_MAX_RAILS];
+    double *rsum;           /* [ST_MAX_RAILS + 1][n]: sum_j (k_j/E)(1 - e_j) q_j
+                               per rail group, the next step's history term,
+                               then the vector M multiplies in the predictor */
+    wr__csc MK;             /* rows of Kg[0..2] and M side by side: the
+                               predictor's M y + sum_g Kg[g] rsum_g in one pass */
     size_t n_damp;          /* buffer dashpots to ground */
     int *damp_dof;
     double *damp_c;

@@ -179,6 +179,9 @@ int wr__stretch_mesh(wr_stretch *s, wr_error *err)
     for (i = 0; i + 1 < cnt; i++) {
         int g = region(s, 0.5 * (s->xn[i] + s->xn[i + 1]));
         s->el_rail[i] = g;
+        if (!s->rail_used[g])
+            s->rg_lo[g] = 2 * (int)i;
+        s->rg_hi[g] = 2 * (int)i + 4;
         s->rail_used[g] = 1;
         s->el_phi[i] = phi_of(&s->rails[g], s->xn[i + 1] - s->xn[i]);
     }

@@ -202,6 +202,7 @@ static int rail_laws(wr_stretch *s, builder *b, wr_error *err)
 {
     static const char *names[ST_MAX_RAILS] = {"rail", "left.track.rail", "right.track.rail"};
     int g, j, st;
+    size_t nrf = 0;
     for (g = 0; g < ST_MAX_RAILS; g++) {
         const wr_rail *r = &s->rails[g];
         double c;
@@ -210,6 +211,10 @@ static int rail_laws(wr_stretch *s, builder *b, wr_error *err)
             continue;
         if ((st = law_parts(s, &r->law, r->eta, names[g], "", &c, &nb, err)))
             return st;
+        s->rb_first[g] = b->n_rb;
+        s->rb_n[g] = nb;
+        s->rf_off[g] = nrf;
+        nrf += (size_t)nb * (size_t)(s->rg_hi[g] - s->rg_lo[g]);
         for (j = 0; j < nb; j++) {
             st_branch *br = &s->rb[b->n_rb++];
             branch_of(s, r->law.k_branch[j] / r->E, r->law.tau_branch[j], br);
@@ -272,8 +277,8 @@ static int allocate(wr_stretch *s, builder *b, wr_error *err)
     s->br = calloc(nbr + 1, sizeof *s->br);
     s->bf = calloc(nbr + 1, sizeof *s->bf);
     s->rb = calloc((size_t)nrb + 1, sizeof *s->rb);
-    s->rf = calloc((size_t)nrb * (size_t)s->n + 1, sizeof *s->rf);
-    s->rsum = calloc(ST_MAX_RAILS * (size_t)s->n, sizeof *s->rsum);
+    s->rf = calloc((size_t)nrb * 2 * s->n_nodes + 1, sizeof *s->rf);
+    s->rsum = calloc((ST_MAX_RAILS + 1) * (size_t)s->n, sizeof *s->rsum);
     s->damp_dof = malloc(2 * s->n_nodes * sizeof *s->damp_dof);
     s->damp_c = malloc(2 * s->n_nodes * sizeof *s->damp_c);
     s->sup = calloc(s->n_sup + 1, sizeof *s->sup);
@@ -332,6 +337,14 @@ static int matrices(wr_stretch *s, builder *b)
             return st;
         tk[1 + g] = &b->Kg[g];
         sk[1 + g] = 1.0 + gsum[g];
+    }
+    {
+        const wr__csc *side[ST_MAX_RAILS + 1];
+        for (g = 0; g < ST_MAX_RAILS; g++)
+            side[g] = s->rail_has_branches[g] ? &s->Kg[g] : NULL;
+        side[ST_MAX_RAILS] = &s->M;
+        if ((st = wr__csc_side_by_side(s->n, ST_MAX_RAILS + 1, side, &s->MK)))
+            return st;
     }
     eff = &b->M;
     tk[nt] = &b->G;

@@ -5,9 +5,11 @@
 
 #include <klu.h>
 
+#include "stretch/stretch_band.h"
 #include "stretch/stretch_sparse.h"
 
 #define RCOND_MIN 1e-14 /* below: singular to working precision */
+#define BAND_MAX 64     /* widest band solved as a band (a rail: 3 to 6) */
 
 int wr__trip_add(wr__trip *t, int r, int c, double v)
 {
@@ -135,8 +137,45 @@ void wr__csc_mul(const wr__csc *a, const double *x, double *y, int add)
     }
 }
 
+int wr__csc_side_by_side(int n, int nm, const wr__csc *const *m, wr__csc *out)
+{
+    size_t nnz = 0, q = 0;
+    int r, k, j;
+    for (k = 0; k < nm; k++)
+        if (m[k])
+            nnz += (size_t)m[k]->p[n];
+    out->n = n;
+    out->p = malloc((size_t)(n + 1) * sizeof *out->p);
+    out->i = malloc((nnz ? nnz : 1) * sizeof *out->i);
+    out->x = malloc((nnz ? nnz : 1) * sizeof *out->x);
+    if (!out->p || !out->i || !out->x)
+        return WR_ENOMEM;
+    for (r = 0; r < n; r++) {
+        out->p[r] = (int)q;
+        for (k = 0; k < nm; k++) /* symmetric: row r is column r */
+            for (j = m[k] ? m[k]->p[r] : 0; m[k] && j < m[k]->p[r + 1]; j++) {
+                out->i[q] = k * n + m[k]->i[j];
+                out->x[q++] = m[k]->x[j];
+            }
+    }
+    out->p[n] = (int)q;
+    return WR_OK;
+}
+
+void wr__rows_mul(const wr__csc *a, const double *x, double *y)
+{
+    int r, k;
+    for (r = 0; r < a->n; r++) {
+        double sum = 0;
+        for (k = a->p[r]; k < a->p[r + 1]; k++)
+            sum += a->x[k] * x[a->i[k]];
+        y[r] = sum;
+    }
+}
+
 struct wr__klu {
     const wr__csc *a;
+    wr__band *band; /* the solves when the reordered matrix is a narrow band */
     klu_common common;
     klu_symbolic *sym;
     klu_numeric *num;
@@ -171,6 +210,9 @@ wr__klu *wr__klu_create(const wr__csc *a, const char *what, wr_error *err)
         wr__klu_destroy(k);
         return NULL;
     }
+    /* KLU has checked the matrix; a narrow band solves it faster (a
+     * matrix that is not positive definite, or too wide, keeps KLU) */
+    k->band = wr__band_create(a->n, a->p, a->i, a->x, BAND_MAX);
     return k;
 }
 
@@ -178,6 +220,7 @@ void wr__klu_destroy(wr__klu *k)
 {
     if (!k)
         return;
+    wr__band_destroy(k->band);
     if (k->num)
         klu_free_numeric(&k->num, &k->common);
     if (k->sym)
@@ -187,7 +230,14 @@ void wr__klu_destroy(wr__klu *k)
 
 int wr__klu_solve(wr__klu *k, int nb, double *b)
 {
+    if (k->band) {
+        wr__band_solve(k->band, nb, b);
+        return 0;
+    }
     return klu_solve(k->sym, k->num, k->a->n, nb, b, &k->common) ? 0 : -1;
 }
 
-size_t wr__klu_nnz(const wr__klu *k) { return (size_t)(k->num->lnz + k->num->unz); }
+size_t wr__klu_nnz(const wr__klu *k)
+{
+    return k->band ? wr__band_nnz(k->band) : (size_t)(k->num->lnz + k->num->unz);
+}

@@ -33,6 +33,14 @@ void wr__csc_free(wr__csc *a);
 /* y = A x (overwrite) or y += A x (add != 0). */
 void wr__csc_mul(const wr__csc *a, const double *x, double *y, int add);
 
+/* Row r of the symmetric matrices m[0 .. nm-1] side by side (NULL: none):
+ * out (p over rows, i into a vector of nm n values, m[k]'s part at k n)
+ * gives sum_k m[k] x_k in one pass over the rows (wr__rows_mul).  WR_OK or
+ * WR_ENOMEM. */
+int wr__csc_side_by_side(int n, int nm, const wr__csc *const *m, wr__csc *out);
+/* y = A x for A from wr__csc_side_by_side (overwrite). */
+void wr__rows_mul(const wr__csc *a, const double *x, double *y);
+
 typedef struct wr__klu wr__klu;
 /* Analyse and factorise A (kept by reference: A must outlive the
  * factorisation).  NULL with *err: WR_ESINGULAR, WR_ENOMEM, WR_EINTERNAL;

@@ -218,11 +218,12 @@ static int contact(wr_stretch *s, const double *A, double B[][WR_STRETCH_MAX_WHE
 static void predictor_rhs(wr_stretch *s, size_t nf, const double *xf, const double *F)
 {
     size_t i, n = (size_t)s->n, d;
-    double dt = s->cfg.dt, *y = s->y, *rhs = s->rhs;
+    double dt = s->cfg.dt, *y = s->rsum + ST_MAX_RAILS * n, *rhs = s->rhs;
     int j;
     for (d = 0; d < n; d++)
         y[d] = 4.0 / dt * s->v[d] + 2.0 * s->a[d];
-    wr__csc_mul(&s->M, y, rhs, 0);
+    /* M y and the rail branches' history sum_g Kg[g] rsum_g together */
+    wr__rows_mul(&s->MK, s->rsum, rhs);
     for (d = 0; d < n; d++)
         rhs[d] -= s->p0[d];
     for (i = 0; i < nf; i++) {
@@ -241,9 +242,6 @@ static void predictor_rhs(wr_stretch *s, size_t nf, const double *xf, const doub
     }
     for (i = 0; i < s->n_damp; i++)
         rhs[s->damp_dof[i]] += 2.0 * s->damp_c[i] * s->v[s->damp_dof[i]];
-    for (j = 0; j < ST_MAX_RAILS; j++)
-        if (s->rail_has_branches[j])
-            wr__csc_mul(&s->Kg[j], s->rsum + (size_t)j * n, rhs, 1);
     for (j = 0; j < s->n_fixed; j++)
         rhs[s->fixed[j]] = 0;
 }
@@ -274,23 +272,39 @@ static int check_inputs(const wr_stretch *s, const double *r, size_t nf, const d
     return WR_OK;
 }
 
-/* The rail's Maxwell branches in one pass over the rail dofs: q_j =
- * e_j q_j + (tau_j/dt)(1 - e_j) du, and their history sums per group. */
+/* The rail's Maxwell branches: q_j = e_j q_j + (tau_j/dt)(1 - e_j) du on
+ * each group's own rail dofs, and their history sum per group (in the
+ * branches' order).  Blocks of RB_BLOCK dofs, all branches per block: the
+ * sums stay in registers and the innermost loop runs over independent
+ * dofs (it vectorises; a loop over the branches of one dof would be a
+ * chain of dependent additions). */
+#define RB_BLOCK 8
 static void rail_branches(wr_stretch *s)
 {
-    size_t n = (size_t)s->n, d, nr = 2 * s->n_nodes;
+    size_t n = (size_t)s->n;
     const double *du = s->du;
-    int j, g;
-    for (g = 0; g < ST_MAX_RAILS; g++)
-        if (s->rail_has_branches[g])
-            memset(s->rsum + (size_t)g * n, 0, nr * sizeof *s->rsum);
-    for (j = 0; j < s->n_rb; j++) { /* branch-major: each pass vectorises */
-        double *q = s->rf + (size_t)j * nr, *acc = s->rsum + (size_t)s->rb[j].group * n;
-        const double e = s->rb[j].e, gam = s->rb[j].gam, hist = s->rb[j].hist;
-        for (d = 0; d < nr; d++) {
-            double qd = e * q[d] + gam * du[d];
-            q[d] = qd;
-            acc[d] += hist * qd;
+    int g, j, d0, k;
+    for (g = 0; g < ST_MAX_RAILS; g++) {
+        const st_branch *b = s->rb + s->rb_first[g];
+        const int nb = s->rb_n[g], lo = s->rg_lo[g], len = s->rg_hi[g] - s->rg_lo[g];
+        double *q0 = s->rf + s->rf_off[g], *acc = s->rsum + (size_t)g * n + lo;
+        if (!s->rail_has_branches[g])
+            continue;
+        for (d0 = 0; d0 < len; d0 += RB_BLOCK) {
+            double sum[RB_BLOCK] = {0};
+            const double *dud = du + lo + d0;
+            int m = len - d0 < RB_BLOCK ? len - d0 : RB_BLOCK;
+            for (j = 0; j < nb; j++) {
+                double *q = q0 + (size_t)j * (size_t)len + d0;
+                const double e = b[j].e, gam = b[j].gam, hist = b[j].hist;
+                for (k = 0; k < m; k++) {
+                    double qd = e * q[k] + gam * dud[k];
+                    q[k] = qd;
+                    sum[k] += hist * qd;
+                }
+            }
+            for (k = 0; k < m; k++)
+                acc[d0 + k] = sum[k];
         }
     }
 }
