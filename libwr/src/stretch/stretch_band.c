@@ -137,48 +137,74 @@ void wr__band_destroy(wr__band *b)
     free(b);
 }
 
-/* Each row reads the few values the rows just before it stored: loaded
- * two at a time (vectorised), such a load cannot be forwarded from the two
- * separate stores still in flight and stalls, which made the solve several
- * times slower; scalar loads forward at once. */
-#if defined(__clang__)
-#define NO_VECTOR _Pragma("clang loop vectorize(disable) interleave(disable)")
-#define NO_VECTOR_FN
-#elif defined(__GNUC__)
-#define NO_VECTOR
-#define NO_VECTOR_FN __attribute__((optimize("no-tree-vectorize")))
-#else
-#define NO_VECTOR
-#define NO_VECTOR_FN
-#endif
-
-NO_VECTOR_FN void wr__band_solve(wr__band *b, int nb, double *rhs)
+/* One solve, any width: each row reads back what the rows just before it
+ * stored. */
+static void solve_any(const wr__band *b, double *r)
 {
     const int n = b->n, w = b->w;
     const double *L = b->L, *U = b->U, *dinv = b->dinv;
-    const int *perm = b->perm;
     double *t = b->t;
-    int i, m, j;
+    int i, m;
+    for (i = 0; i < n; i++) { /* L y = P b */
+        const double *Li = L + (size_t)i * (size_t)(w + 1) + w - i;
+        double sum = r[b->perm[i]] * dinv[i];
+        for (m = i - w > 0 ? i - w : 0; m < i; m++)
+            sum -= Li[m] * t[m];
+        t[i] = sum;
+    }
+    for (i = n - 1; i >= 0; i--) { /* L^T z = y */
+        const double *Ui = U + (size_t)i * (size_t)w;
+        double sum = t[i] * dinv[i];
+        for (m = i + w < n - 1 ? i + w : n - 1; m > i; m--)
+            sum -= Ui[m - i - 1] * t[m];
+        t[i] = sum;
+    }
+    for (i = 0; i < n; i++)
+        r[b->perm[i]] = t[i];
+}
+
+/* The same for the half bandwidth 4 of a rail with sleepers, the last four
+ * values of each pass kept in locals (registers: reading back values just
+ * stored waits for the stores, which made the general loop about three
+ * times slower).  Entries of L and U outside the matrix are zero, so the
+ * first rows need no bound. */
+static void solve_4(const wr__band *b, double *r)
+{
+    const int n = b->n;
+    const double *L = b->L, *U = b->U, *dinv = b->dinv;
+    const int *perm = b->perm;
+    double *t = b->t, y1 = 0, y2 = 0, y3 = 0, y4 = 0;
+    int i;
+    for (i = 0; i < n; i++) { /* y_k = y[i - k] */
+        const double *Li = L + (size_t)i * 5;
+        double sum = r[perm[i]] * dinv[i] - Li[0] * y4 - Li[1] * y3 - Li[2] * y2 - Li[3] * y1;
+        y4 = y3;
+        y3 = y2;
+        y2 = y1;
+        y1 = sum;
+        t[i] = sum;
+    }
+    y1 = y2 = y3 = y4 = 0;
+    for (i = n - 1; i >= 0; i--) { /* y_k = z[i + k] */
+        const double *Ui = U + (size_t)i * 4;
+        double sum = t[i] * dinv[i] - Ui[3] * y4 - Ui[2] * y3 - Ui[1] * y2 - Ui[0] * y1;
+        y4 = y3;
+        y3 = y2;
+        y2 = y1;
+        y1 = sum;
+        r[perm[i]] = sum;
+    }
+}
+
+void wr__band_solve(wr__band *b, int nb, double *rhs)
+{
+    int j;
     for (j = 0; j < nb; j++) {
-        double *r = rhs + (size_t)j * (size_t)n;
-        for (i = 0; i < n; i++) { /* L y = P b; the newest t[i - 1] last */
-            const double *Li = L + (size_t)i * (size_t)(w + 1) + w - i;
-            double sum = r[perm[i]] * dinv[i];
-            NO_VECTOR
-            for (m = i - w > 0 ? i - w : 0; m < i; m++)
-                sum -= Li[m] * t[m];
-            t[i] = sum;
-        }
-        for (i = n - 1; i >= 0; i--) { /* L^T z = y; the newest t[i + 1] last */
-            const double *Ui = U + (size_t)i * (size_t)w;
-            double sum = t[i] * dinv[i];
-            NO_VECTOR
-            for (m = i + w < n - 1 ? i + w : n - 1; m > i; m--)
-                sum -= Ui[m - i - 1] * t[m];
-            t[i] = sum;
-        }
-        for (i = 0; i < n; i++)
-            r[perm[i]] = t[i];
+        double *r = rhs + (size_t)j * (size_t)b->n;
+        if (b->w == 4)
+            solve_4(b, r);
+        else
+            solve_any(b, r);
     }
 }
 

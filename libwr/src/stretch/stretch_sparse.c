@@ -9,7 +9,7 @@
 #include "stretch/stretch_sparse.h"
 
 #define RCOND_MIN 1e-14 /* below: singular to working precision */
-#define BAND_MAX 64     /* widest band solved as a band (a rail: 3 to 6) */
+#define BAND_MAX 64     /* widest band solved as a band (a rail with sleepers: 4) */
 
 int wr__trip_add(wr__trip *t, int r, int c, double v)
 {
