@@ -5,9 +5,14 @@
  *
  * What is measured: the RMS difference of the contact forces over a window
  * after the start transient, relative to the RMS of the kernel force's
- * dynamic part.  The stretch converges to the kernel solution at first
- * order in the element length: a point contact moving over Timoshenko
- * elements sees the nodes pass (docs/stretch.md, "Convergence"). */
+ * dynamic part.  Both start from rest (no history, the load applied from
+ * t = 0): the two methods' static starts differ (the kernel's wheel has
+ * rolled for its whole memory, the stretch's stood still), and that
+ * difference decays slowly through the twin's creep branches, into the
+ * window.  The stretch converges to the kernel solution at first order in
+ * the element length: the wheel's force spread over four nodes averages
+ * the rail's slope jump at each sleeper, whose dynamic part the static
+ * correction cannot restore (docs/stretch.md, "Convergence"). */
 #include <stdlib.h>
 
 #include "wr.h"
@@ -31,6 +36,7 @@ static void run_stretch(const wr_track_config *tc, double element, const double 
     sc.f_max = 2000;
     sc.element = element;
     sc.buffer = 10.0;
+    sc.start = WR_START_REST;
     sc.n_wheels = 1;
     sc.wheel[0].x0 = -0.5 * BAYS * BAY + 1.0;
     s = wr_stretch_create(&sc, NULL);
@@ -78,7 +84,7 @@ void wrt_suite_stretch_periodic(void)
         wr_contact *c;
         double e1, e2;
         /* r[k] is the roughness at step k + 1 of the stretch = step k + 1 of
-         * the kernel stepper, whose step 0 is the static start */
+         * the kernel stepper, whose step 0 is the start (t = 0) */
         r[0] = 0;
         for (k = 0; k < n; k++) {
             double x = (k + 1) * STEP;
@@ -88,6 +94,7 @@ void wrt_suite_stretch_periodic(void)
         }
         wr_contact_config_init(&cc);
         cc.phase0 = (int)lround(fmod(1.0, BAY) / STEP); /* x0 is 1 m into a cell */
+        cc.start = WR_START_REST;
         c = wr_contact_create(K, &cc, NULL);
         wr_contact_run(c, (size_t)n + 1, r, Qk, NULL, NULL);
         wr_contact_destroy(c);
@@ -97,7 +104,9 @@ void wrt_suite_stretch_periodic(void)
         e2 = relative(Q2, Qk + 1, k0, k1);
         printf("# %s rail: contact force against the kernel method, elements 2 cm %.4f, "
                "1 cm %.4f of the dynamic part\n", rough ? "rough" : "smooth", e1, e2);
-        /* first order: halving the elements halves the difference (within 25 %) */
+        /* first order: halving the elements halves the difference (within 25 %);
+         * 1 % of the dynamic part needs about 3 mm elements (smooth) and 6 mm
+         * (rough): measured 1.67 % and 1.14 % at 5 mm, too slow for a test */
         wrt_check(e2 < 0.625 * e1 && e2 > 0.375 * e1,
                   "%s rail: first-order convergence to the kernel method (%.4f -> %.4f)",
                   rough ? "rough" : "smooth", e1, e2);

@@ -165,11 +165,16 @@ int wr__csc_side_by_side(int n, int nm, const wr__csc *const *m, wr__csc *out)
 void wr__rows_mul(const wr__csc *a, const double *x, double *y)
 {
     int r, k;
-    for (r = 0; r < a->n; r++) {
-        double sum = 0;
-        for (k = a->p[r]; k < a->p[r + 1]; k++)
-            sum += a->x[k] * x[a->i[k]];
-        y[r] = sum;
+    for (r = 0; r < a->n; r++) { /* two sums: half the chain of additions */
+        double s0 = 0, s1 = 0;
+        int k1 = a->p[r + 1];
+        for (k = a->p[r]; k + 1 < k1; k += 2) {
+            s0 += a->x[k] * x[a->i[k]];
+            s1 += a->x[k + 1] * x[a->i[k + 1]];
+        }
+        if (k < k1)
+            s0 += a->x[k] * x[a->i[k]];
+        y[r] = s0 + s1;
     }
 }
 
