@@ -3,8 +3,8 @@
  * Newmark's period error 3.3 % at 5 kHz), on the causal twin of the
  * publication's soft-pad track (0.6 m bays; every spring and the rail a
  * 10-branch prony law), with a rough rail; beside it the periodic kernel
- * method (wr_kernel + wr_contact) over the same 100 m.  Prints wall times
- * on one core. */
+ * method (wr_kernel + wr_contact) over the same 100 m.  Prints wall and
+ * CPU times on one core (the target: the stretch within 10 s of CPU). */
 #include "bench_timer.h"
 
 #include <math.h>
@@ -89,7 +89,8 @@ int main(void)
     printf("periodic kernel, same run: kernel table %.2f s (0.1 s memory, one thread), "
            "%d contact steps %.2f s; total %.2f s against the stretch's %.2f s\n",
            t_k, n, t_c, t_k + t_c, t_create + t_run);
-    printf("CPU time: periodic kernel %.2f s, stretch %.2f s\n", cpu_k, cpu_s);
+    printf("CPU time: periodic kernel %.2f s, stretch %.2f s (%.1f times the kernel's; "
+           "target 10 s)\n", cpu_k, cpu_s, cpu_s / cpu_k);
     wr_contact_destroy(c);
     wr_kernel_destroy(K);
     wr_track_destroy(t);

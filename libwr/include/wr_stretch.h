@@ -40,8 +40,10 @@
  * beta = 1/4): unconditionally stable, second order, without numerical
  * dissipation (a free vibration of an undamped stretch keeps its energy
  * to rounding).  The effective matrix K + G_branches + (2/dt) C +
- * (4/dt^2) M is real, sparse and constant: KLU factorises it once in
- * create.  Per step one KLU solve (the load-free predictor); a wheel's
+ * (4/dt^2) M is real, sparse, symmetric positive definite and constant:
+ * factorised once in create (KLU checks it; a narrow band after
+ * reordering, as a rail's is, is solved by banded Cholesky).  Per step one
+ * solve (the load-free predictor); a wheel's
  * compliance vector is combined from cached columns of the inverse at the
  * four nodes its force is spread on (one new solve, and six static ones,
  * whenever it enters an element).  Nothing is allocated after create.
