@@ -13,6 +13,18 @@ def root():
 
 
 @pytest.fixture
+def reports(root):
+    """The repository's `reports` package (not installed: it is imported
+    from the checkout)."""
+    sys.path.insert(0, root)
+    try:
+        import reports
+        yield reports
+    finally:
+        sys.path.remove(root)
+
+
+@pytest.fixture
 def cli():
     """Run the installed `wheelrail` command; returns CompletedProcess."""
     import subprocess

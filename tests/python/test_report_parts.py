@@ -3,21 +3,10 @@ the published-vs-computed differences and verdicts, the settings as TOML,
 the published numbers file."""
 import csv
 import io
-import sys
 import tomllib
 
 import numpy as np
 import pytest
-
-
-@pytest.fixture
-def reports(root):
-    sys.path.insert(0, root)
-    try:
-        import reports
-        yield reports
-    finally:
-        sys.path.remove(root)
 
 
 def test_plotted_data_holds_lines_error_bars_bars_and_vertical_lines(reports):

@@ -2,20 +2,8 @@
 stretch.py): its figures build from the quick settings, the published
 numbers beside them are the literature file's, and its runs register as
 pool tasks of the section."""
-import sys
 import tomllib
 
-import pytest
-
-
-@pytest.fixture
-def reports(root):
-    sys.path.insert(0, root)
-    try:
-        import reports
-        yield reports
-    finally:
-        sys.path.remove(root)
 
 
 def test_the_section_is_registered_with_its_two_figures(reports):
