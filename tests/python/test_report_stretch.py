@@ -5,7 +5,6 @@ pool tasks of the section."""
 import tomllib
 
 
-
 def test_the_section_is_registered_with_its_two_figures(reports):
     from reports import registry
     figs = [s.number for s in registry.specs() if s.section == "stretch"]
