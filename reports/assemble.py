@@ -11,7 +11,6 @@ rates).  Results do not depend on the number of workers.
 """
 from __future__ import annotations
 
-import concurrent.futures as cf
 import datetime
 import os
 import platform
@@ -32,7 +31,7 @@ from . import (comparison, conclusions, convergence, differences, multiwheel, re
                yardstick)
 from . import settings as settings_mod
 from .context import Context, build_cases
-from .figures import causal, common, noise, readings
+from .figures import causal, common, explain, noise, readings
 from .figures.common import Table, fmt_seconds
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -100,16 +99,45 @@ def run_cases(s, executor=None, workers=None, log=None):
     return dict(zip(keys, results)), time.perf_counter() - t0
 
 
-def _figure_sections(ctx, sweep_future, log, timings):
-    """Run every registered figure, section by section: first every section
-    that needs no sweep result (while the sweep runs in the background),
-    then the others once the sweep is done; returned in the registry's
-    order, which is the page's."""
+class _Sweep:
+    """The report's sweep started on the pool (tasks.start_cases):
+    .result() is ({key: CaseResult}, seconds from its start to its end)."""
+
+    def __init__(self, ctx, log):
+        pairs = build_cases(ctx.settings)
+        self.keys, self.log, self.t0 = [k for k, _ in pairs], log, time.perf_counter()
+        self.handle = tasks.start_cases(ctx, "sweep", [c for _, c in pairs])
+
+    def result(self):
+        results = self.handle.result()
+        return dict(zip(self.keys, results)), time.perf_counter() - self.t0
+
+
+#: The order in which this process computes the sections (the page keeps the
+#: registry's): first those that need nothing from the pool, then those that
+#: need the sweep (queued first on the pool), then those whose start
+#: functions queue their work behind it (in the order of STARTS).  A section
+#: not listed comes after "multiwheel" if it needs no sweep, else after "speed".
+COMPUTE_ORDER = ("roughness", "track", "decay", "defects", "multiwheel", "steady", "random", "speed",
+                 "noise", "causal", "explain")
+
+
+def _compute_rank(section):
+    sid, needs_sweep = section[0], section[2]
+    if sid in COMPUTE_ORDER:
+        return COMPUTE_ORDER.index(sid)
+    return COMPUTE_ORDER.index("speed" if needs_sweep else "multiwheel") + 0.5
+
+
+def _figure_sections(ctx, sweep, log, timings):
+    """Run every registered figure, section by section in COMPUTE_ORDER
+    (those that need no sweep result while the sweep runs on the pool);
+    returned in the registry's order, which is the page's."""
     done, sweep_seconds = {}, 0.0
-    todo = sorted(registry.SECTIONS, key=lambda sec: sec[2])  # stable: no-sweep sections first
+    todo = sorted(registry.SECTIONS, key=_compute_rank)
     for sid, title, needs_sweep, intro in todo:
         if needs_sweep and not ctx.results:
-            ctx.results, sweep_seconds = sweep_future.result()
+            ctx.results, sweep_seconds = sweep.result()
             cpu = sum(getattr(r, "task_cpu_seconds", 0.0) for r in ctx.results.values())
             log(f"sweep done in {sweep_seconds:.1f} s (CPU of the workers {cpu:.1f} s)")
         figs = []
@@ -126,6 +154,16 @@ def _figure_sections(ctx, sweep_future, log, timings):
     timings.extend((f"section: {sec['title']}", *sec["seconds"]) for sec in out)
     timings.extend((f"Figure {f.number}", f.seconds, None) for sec in out for f in sec["figures"])
     return out, sweep_seconds
+
+
+#: The sections' start functions, start(ctx), called in this order when the
+#: report starts, right after the sweep is queued: each queues on the pool
+#: the work of its section that depends on the settings only (ctx.background,
+#: tasks.start_cases, tasks.in_thread), so that the workers never wait for
+#: this process.  The pool runs its tasks in that order: the work this
+#: process needs first comes first.
+STARTS = (noise.start, causal.start, explain.start, readings.start, multiwheel.start_convergence,
+          convergence.start)
 
 
 def build_report(out_dir="build/report", quick=False, workers=None, executor=None, log=None,
@@ -151,19 +189,17 @@ def _build_report(out_dir, s, pool, n_workers, given, log, t_start):
         f"{'the given executor' if given else f'{n_workers} worker process(es)'}")
     ctx = Context(s, pool=pool, workers=n_workers)
     timings = []
-    # the sweep runs in the background while this process computes what needs
-    # no run; the PNGs are drawn on the pool's processes (queued behind the
-    # sweep's cases), then collected
-    with cf.ThreadPoolExecutor(1) as bg, common.rendering_on(pool):
-        # independent computations of later sections first in the pool's
-        # queue, so that the workers run them while this process draws
-        causal.start(ctx)
-        noise.start(ctx)
-        multiwheel.start_convergence(ctx)
-        convergence.start(ctx)
-        readings.start(ctx)
-        sweep_future = bg.submit(run_cases, s, pool, n_workers, log)
-        sections, sweep_seconds = _figure_sections(ctx, sweep_future, log, timings)
+    # the sweep and every section's independent work run on the pool while
+    # this process computes what needs no run; the PNGs are drawn on the
+    # pool's processes (queued behind them), then collected
+    try:
+        with common.rendering_on(pool):
+            sweep = _Sweep(ctx, log)
+            for start in STARTS:
+                start(ctx)
+            sections, sweep_seconds = _figure_sections(ctx, sweep, log, timings)
+    finally:
+        tasks.stop_threads(ctx)
     t0 = time.perf_counter()
     for sec in sections:
         for f in sec["figures"]:

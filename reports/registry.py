@@ -63,7 +63,7 @@ SECTIONS += (
      "Beyond the publication, which stops at vibration: the sound power of rail, sleepers and wheel "
      "from the exact track response, the rail dampers' and the pads' effect in dB(A), and the "
      "CNOSSOS-EU track transfer function (docs/noise.md)."),
-    ("causal", "The publication under a causal law", False,
+    ("causal", "The publication under a causal law", True,
      "Each of Table 1's tracks beside its causal twin, every hysteretic spring replaced by a "
      "causal, passive law of the same loss factor (wr.Track.paper(..., damping=\"causal\")): the "
      "checks and runs of the sections above repeated on both laws, and which of the "

@@ -12,9 +12,22 @@ call), so every result is bit-identical to Case.run's: the tests compare
 them.
 
     results = run(cases, executor)    # [wr.CaseResult] in the order of cases
+
+A section whose work is independent of the others starts it when the report
+starts, so that the pool's two workers are never idle while this process
+draws (the pool runs its tasks in submission order):
+
+    def start(ctx):                    # listed in reports.assemble.STARTS
+        ctx.background(("mine",), my_task, ctx.settings)          # one pool task
+        tasks.start_cases(ctx, "mine-runs", cases)                # wr.Cases, by kernel
+        tasks.in_thread(ctx, ("mine-orchestration",), fn, ctx)    # fn submits and waits
+
+and its figure function asks for the same keys again (.result()).  Without a
+pool (one worker) each job runs in this process when its result is asked.
 """
 from __future__ import annotations
 
+import concurrent.futures as cf
 import functools
 import time
 
@@ -22,6 +35,8 @@ import numpy as np
 
 import wheelrail as wr
 from wheelrail import contact
+
+from .context import _Deferred
 
 
 @functools.lru_cache(maxsize=64)
@@ -107,3 +122,64 @@ def run(cases, executor=None, progress=None, threads=1, workers=None):
         for i, r in zip(g, results):
             out[i] = r
     return out
+
+
+def _run_group(group):
+    """A pool task: one KernelGroup's results."""
+    return group.run()
+
+
+class Gathered:
+    """The results of start_cases: .result() is [wr.CaseResult] in the
+    order of the cases (waits for their kernel groups)."""
+
+    def __init__(self, futures, index, n):
+        self.futures, self.index, self.n = futures, index, n
+
+    def done(self) -> bool:
+        return all(getattr(f, "done", lambda: False)() for f in self.futures)
+
+    def result(self):
+        out = [None] * self.n
+        for fut, g in zip(self.futures, self.index):
+            for i, r in zip(g, fut.result()):
+                out[i] = r
+        return out
+
+
+def start_cases(ctx, key, cases, threads=1) -> Gathered:
+    """Start wr.Cases grouped by kernel as background jobs of ctx (on its
+    pool, else run when asked), once per key: the same results as run()."""
+    cases = list(cases)
+    idx = groups(cases)
+    futures = [ctx.background((key, i, len(idx)), _run_group,
+                              KernelGroup([cases[j] for j in g], threads))
+               for i, g in enumerate(idx)]
+    return Gathered(futures, idx, len(cases))
+
+
+#: threads of this process for in_thread: jobs that only submit pool work and wait
+THREADS = 4
+
+
+def in_thread(ctx, key, fn, *args):
+    """fn(*args) started once per key on a thread of this process (with a
+    pool; without one it runs when its result is asked): for a job that
+    submits its own work to the pool (a wr.sweep, a fit that then runs its
+    cases) without holding up this process's figures."""
+    jobs = ctx.cache.setdefault("_thread_jobs", {})
+    if key not in jobs:
+        if ctx.pool is None:
+            jobs[key] = _Deferred(fn, args)
+        else:
+            if "_threads" not in ctx.cache:
+                ctx.cache["_threads"] = cf.ThreadPoolExecutor(THREADS, thread_name_prefix="report")
+            jobs[key] = ctx.cache["_threads"].submit(fn, *args)
+    return jobs[key]
+
+
+def stop_threads(ctx):
+    """Wait for and end the in_thread jobs' threads."""
+    pool = ctx.cache.pop("_threads", None)
+    if pool is not None:
+        pool.shutdown(wait=True, cancel_futures=True)

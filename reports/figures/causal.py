@@ -59,16 +59,6 @@ def _run(track, kernel, rough, length):
     return wr.simulate(track, speed=kernel.speed, roughness=rough, length=length, kernel=kernel)
 
 
-def _attenuation(s, pad, bay, law, rough, kernel):
-    """Third-octave contact-force attenuation by the dampers (dB), one seed;
-    kernel: the track's without dampers."""
-    t = _track(pad, bay, True, law)
-    runs = [_run(_track(pad, bay, False, law), kernel, rough, s.rough_length),
-            _run(t, _kernel(t, s), rough, s.rough_length)]
-    fc, A = wr.damper_attenuation(runs[0], runs[1], "contact_force", skip=s.skip)
-    return fc, A, runs[0]
-
-
 def _bogie(s, law):
     """(std of the pair's forces / the single wheel's, steps without contact,
     passivity, steps) for two rigid wheels BOGIE m apart on the soft pads at
@@ -97,55 +87,91 @@ def _grid(s):
     return np.geomspace(s.f_lo, s.f_hi, min(s.receptance_points, 400))
 
 
-def _checks_and_runs(s, law, pad, bay):
-    """A pool task (settings in, numbers out): the bay's damper attenuation
-    and, at 0.544 m, the track checks and the smooth run of one law and pad."""
-    rough = wr.Roughness.paper(seed=s.seed)
-    t = _track(pad, bay, False, law)
-    k = _kernel(t, s)
+def _checks(s, law, pad):
+    """A pool task (settings in, numbers out): the track checks of one law
+    and pad at 0.544 m (receptance, static sum, re-transform error)."""
+    t = _track(pad, 0.544, False, law)
+    f = _grid(s)
+    return {"G": t.receptance(0.272, 0.272, f), "static": _static(t, s),
+            "err": _retransform_error(t, s, f)}
+
+
+def _numbers(s, bay, smooth, r0, r1):
+    """The section's numbers of one bay from its runs: the smooth run's
+    harmonics (None: not run), the damper attenuation of the rough runs
+    without (r0) and with (r1) dampers, r0's RMS at 0.544 m."""
     out = {}
-    if bay == 0.544:
-        f = _grid(s)
-        out["G"] = t.receptance(0.272, 0.272, f)
-        out["static"] = _static(t, s)
-        out["err"] = _retransform_error(t, s, f)
-        smooth = _run(t, k, None, s.smooth_bays * 0.544)
-        fh, C = smooth.harmonics("contact_force", count=3, bays=s.steady_bays)
-        last = s.steady_bays * int(round(t.bay / smooth.step))   # whole bays
+    if smooth is not None:
+        last = s.steady_bays * int(round(bay / smooth.step))   # whole bays
+        # SimulationResult.harmonics's computation, which a sweep's CaseResult lacks
+        _, C = wr.spectra.harmonics(smooth.contact_force[smooth.t.size - last:], smooth.fs,
+                                    s.steady_bays, 3)
         out["harm"] = (float(np.abs(C[1])), float(np.abs(C[2])),
                        float(smooth.rail_displacement[-last:].mean()))
-    fc, A, r0 = _attenuation(s, pad, bay, law, rough, k)
-    out["att"] = (fc, A)
+    out["att"] = wr.damper_attenuation(r0, r1, "contact_force", skip=s.skip)
     if bay == 0.544:
         out["rms"] = float(r0.contact_force[r0.steady(s.skip)].std())
     return out
 
 
-#: the (law, pad, bay) tasks: both pads at 0.544 m, the stiff pad's long bay
-JOBS = tuple((law, pad, bay) for law in LAWS for pad, bay in
-             (("stiff", 0.544), ("soft", 0.544), ("stiff", 0.594)))
+def _causal_runs(s, pad, bay):
+    """A pool task (settings in, numbers out): the causal twin's runs of one
+    bay and pad (smooth at 0.544 m; rough with and without dampers, seed
+    ``settings.seed``) reduced to _numbers."""
+    rough = wr.Roughness.paper(seed=s.seed)
+    t = _track(pad, bay, False, "causal")
+    k = _kernel(t, s)
+    smooth = _run(t, k, None, s.smooth_bays * 0.544) if bay == 0.544 else None
+    r0 = _run(t, k, rough, s.rough_length)
+    td = _track(pad, bay, True, "causal")
+    r1 = _run(td, _kernel(td, s), rough, s.rough_length)
+    return _numbers(s, bay, smooth, r0, r1)
+
+
+def _sweep_numbers(ctx, pad, bay):
+    """_numbers of Table 1's own track from the report's sweep, which ran
+    the same cases (same kernel, roughness and length: the same numbers)."""
+    def get(dampers, kind):
+        return ctx.result(pad, bay, dampers, kind=kind)
+    return _numbers(ctx.settings, bay, get(False, "smooth") if bay == 0.544 else None,
+                    get(False, "rough"), get(True, "rough"))
+
+
+#: the (pad, bay) runs: both pads at 0.544 m, the stiff pad's long bay
+RUNS = (("stiff", 0.544), ("soft", 0.544), ("stiff", 0.594))
+#: the (law, pad) track checks at 0.544 m
+CHECKS = tuple((law, pad) for law in LAWS for pad in ("stiff", "soft"))
 
 
 def start(ctx):
-    """Start the section's independent tasks (on the report's pool, if any)."""
+    """Start the section's independent tasks (on the report's pool, if any):
+    the causal twins' runs and both laws' track checks; the hysteretic
+    runs are the sweep's."""
     s = ctx.settings
-    runs = {job: ctx.background(("causal", job), _checks_and_runs, s, *job) for job in JOBS}
+    runs = {job: ctx.background(("causal", job), _causal_runs, s, *job) for job in RUNS}
+    checks = {job: ctx.background(("causal-checks", job), _checks, s, *job) for job in CHECKS}
     bogies = {law: ctx.background(("causal-bogie", law), _bogie, s, law) for law in LAWS}
-    return runs, bogies
+    return runs, checks, bogies
 
 
 def _compute(ctx):
-    """The section's numbers from its tasks (each depends on the settings only)."""
+    """The section's numbers from its tasks (each depends on the settings
+    only) and from the sweep (the hysteretic runs)."""
     if "causal" in ctx.cache:
         return ctx.cache["causal"]
-    runs, bogies = start(ctx)
+    runs, checks, bogies = start(ctx)
     d = {"f": _grid(ctx.settings), "G": {}, "static": {}, "err": {}, "harm": {}, "rms": {},
          "att": {}, "bogie": {}}
-    for (law, pad, bay), fut in runs.items():
-        out = dict(fut.result())
-        d["att"][(law, pad, bay)] = out.pop("att")
-        for name, v in out.items():
+    for (law, pad), fut in checks.items():
+        for name, v in fut.result().items():
             d[name][(law, pad)] = v
+    for law in LAWS:
+        for pad, bay in RUNS:
+            out = dict(runs[(pad, bay)].result() if law == "causal" else
+                       _sweep_numbers(ctx, pad, bay))
+            d["att"][(law, pad, bay)] = out.pop("att")
+            for name, v in out.items():
+                d[name][(law, pad)] = v
     d["bogie"] = {law: fut.result() for law, fut in bogies.items()}
     ctx.cache["causal"] = d
     return d

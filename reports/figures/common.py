@@ -204,6 +204,14 @@ def render_png(fig) -> str:
     """The PNG data URI of a figure (reproducible bytes: no Software tag,
     the page's palette); runs in a worker process or in this one."""
     buf = io.BytesIO()
+    # savefig would lay out during a whole draw with rendering disabled, then
+    # draw again: the layout engine run alone sets the same subplot
+    # parameters (it measures on the same Agg renderer at the same dpi) and
+    # saves that extra draw, about a fifth of a figure's time
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+        fig.set_layout_engine("none")
     fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
     plt.close(fig)
     return "data:image/png;base64," + base64.b64encode(_palette_png(buf.getvalue())).decode("ascii")

@@ -70,18 +70,41 @@ def _fitted(ctx, items):
     return fit, variants
 
 
-def _run_variants(ctx, variants):
-    """Runs of the fitted variants (smooth without dampers; rough with and
-    without dampers for the stiff pad, seed ``settings.seed``), stored in
-    ctx.results under the variant keys so that reports.analysis treats them
-    like the paper cases."""
+def _variant_jobs(ctx, variants):
+    """[(key, case)] of the fitted variants' runs (smooth without dampers;
+    rough with and without dampers for the stiff pad, seed
+    ``settings.seed``) under the variant keys, so that reports.analysis
+    treats them like the paper cases."""
     jobs = [(analysis.smooth_key(ctx, pad, BAY, False, VARIANT), _case(ctx, variants[(pad, False)]))
             for pad in ("stiff", "soft")]
     jobs += [(analysis.rough_key(ctx, "stiff", BAY, d, variant=VARIANT),
               _case(ctx, variants[("stiff", d)], "rough")) for d in (False, True)]
-    todo = [(k, c) for k, c in jobs if k not in ctx.results]
-    for (k, _), r in zip(todo, tasks.run([c for _, c in todo], ctx.pool, workers=ctx.workers)):
-        ctx.results[k] = r
+    return jobs
+
+
+def _fit_and_start(ctx):
+    """The fit (in this process), then its variants' runs started on the
+    pool: (fit, variants, jobs, tasks.Gathered of their results)."""
+    items = {it["id"]: it for it in comparison.load()["result"]}
+    fit, variants = _fitted(ctx, items)
+    jobs = _variant_jobs(ctx, variants)
+    return fit, variants, jobs, tasks.start_cases(ctx, "explain-fitted", [c for _, c in jobs])
+
+
+def _sensitivity(ctx):
+    """The sensitivity table's elasticities (wr.sensitivity on the pool)."""
+    return wr.sensitivity(ctx.track("stiff", BAY, False), ["harmonic1", "resonance1.f_hz",
+                          "antiresonance1.f_hz", "resonance2.f_hz"], SENS, case=_case(
+                          ctx, ctx.track("stiff", BAY, False)), executor=ctx.pool,
+                          workers=ctx.workers)
+
+
+def start(ctx):
+    """Start the section's work (it needs no sweep result): the fit and its
+    runs, and the sensitivity table, each on a thread of this process that
+    queues its cases on the pool."""
+    return (tasks.in_thread(ctx, ("explain-fit",), _fit_and_start, ctx),
+            tasks.in_thread(ctx, ("explain-sensitivity",), _sensitivity, ctx))
 
 
 def _largest(ctx, attr, lo, hi, variant):
@@ -101,9 +124,11 @@ def _mean_w(ctx, key):
 def fig_explain(ctx, spec):
     s = ctx.settings
     items = {it["id"]: it for it in comparison.load()["result"]}
-    fit, variants = _fitted(ctx, items)
+    fit_job, sens_job = start(ctx)
+    fit, variants, jobs, runs = fit_job.result()
     stiff_fit, soft_fit = variants[("stiff", False)], variants[("soft", False)]
-    _run_variants(ctx, variants)
+    for (k, _), r in zip(jobs, runs.result()):
+        ctx.results[k] = r
     keys = {pad: analysis.smooth_key(ctx, pad, BAY, False, VARIANT) for pad in ("stiff", "soft")}
     paper = {pad: analysis.smooth_key(ctx, pad, BAY, False) for pad in ("stiff", "soft")}
 
@@ -167,10 +192,7 @@ def fig_explain(ctx, spec):
                     "the fit)", ["parameter", "Table 1", "fitted", "± (1 s.d.)"], par_rows,
                     note=" ".join(fit.warnings))
 
-    sens = wr.sensitivity(ctx.track("stiff", BAY, False), ["harmonic1", "resonance1.f_hz",
-                          "antiresonance1.f_hz", "resonance2.f_hz"], SENS, case=_case(
-                          ctx, ctx.track("stiff", BAY, False)), executor=ctx.pool,
-                          workers=ctx.workers)
+    sens = sens_job.result()
     sens_tab = Table("Elasticities d ln q / d ln p of the stiff-pad track (Table 1; harmonic1: "
                      "contact force, smooth rail)", ["quantity"] + SENS,
                      [[q] + [f"{e:+.2f}".replace("-", "−") for e in sens.elasticity[i]]

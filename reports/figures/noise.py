@@ -30,9 +30,12 @@ def _settings(ctx):
     return NoiseSettings(lines=2, positions=2, rail_panel=0.008) if quick else NoiseSettings()
 
 
-def _one(p, b, d, settings):
-    """A pool task: the rolling noise of one paper track."""
-    return rolling_noise(wr.Track.paper(p, bay=b, dampers=d), speed=SPEED, settings=settings)
+def _all(settings):
+    """A pool task: the rolling noise of the eight paper tracks, in one
+    process because the rail's radiation efficiency, the same for every
+    track, is most of the first track's time and is cached per process."""
+    return {(p, b, d): rolling_noise(wr.Track.paper(p, bay=b, dampers=d), speed=SPEED,
+                                     settings=settings) for p, b, d in TRACKS}
 
 
 #: the eight paper tracks
@@ -41,14 +44,13 @@ TRACKS = tuple((p, b, d) for p in PADS for b in BAYS for d in (False, True))
 
 def start(ctx):
     """Start the eight tracks' rolling noise (on the report's pool, if any:
-    each result depends on the track's parameters and the settings only)."""
-    settings = _settings(ctx)
-    return {k: ctx.background(("noise", k), _one, *k, settings) for k in TRACKS}
+    the results depend on the tracks' parameters and the settings only)."""
+    return ctx.background(("noise",), _all, _settings(ctx))
 
 
 def _results_of(ctx):
     """{(pad, bay, dampers): NoiseResult} of the eight paper tracks."""
-    return {k: f.result() for k, f in start(ctx).items()}
+    return start(ctx).result()
 
 
 @figure("N1", "noise", "Rolling noise at 60 m/s: sound power per axle of rail, sleepers and wheel")

@@ -28,6 +28,7 @@ import numpy as np
 import wheelrail as wr
 
 from .. import analysis, comparison, tasks, untried, yardstick
+from ..context import build_cases
 from ..registry import figure
 from .common import C_WITH, C_WITHOUT, Figure, Table, fmt, fmt_hz, new_figure, panel_label, png_uri
 from .explain import BAY, _case, _largest, _mean_w, _with_sleeper, case_of
@@ -108,11 +109,11 @@ def variants(ctx, dampers=False):
             "parallel": ("pad and ballast in parallel, sleeper on the rail", parallel(ctx, base))}
 
 
-def _run(ctx):
-    """The smooth runs (no dampers) and the rough runs with and without
-    dampers (seed ``settings.seed``) of every reading, and of Table 1 where
-    the sweep has not run them, stored in ctx.results under variant keys
-    "reading.<key>" so that reports.analysis treats them like paper cases."""
+def _jobs(ctx):
+    """[(key, case)]: the smooth runs (no dampers) and the rough runs with
+    and without dampers (seed ``settings.seed``) of every reading and of
+    Table 1, under variant keys "reading.<key>" so that reports.analysis
+    treats them like paper cases; the damper readings with dampers only."""
     jobs = []
     for d in (False, True):
         tracks = {"": ctx.track("stiff", BAY, d)}
@@ -122,19 +123,26 @@ def _run(ctx):
                 jobs.append((analysis.smooth_key(ctx, "stiff", BAY, False, v), _case(ctx, t)))
             jobs.append((analysis.rough_key(ctx, "stiff", BAY, d, variant=v),
                          _case(ctx, t, "rough")))
-    # the damper readings: with dampers only, against Table 1's run without
     for k, (_, t) in untried.damper_readings(ctx.track("stiff", BAY, True)).items():
         v = "reading.damper." + k
         jobs.append((analysis.rough_key(ctx, "stiff", BAY, True, variant=v), _case(ctx, t, "rough")))
+    return jobs
+
+
+def _run(ctx):
+    """The readings' runs in ctx.results (those of Table 1 are the sweep's;
+    the damper readings are compared with Table 1's run without dampers),
+    and Eq. 16's run."""
+    eq16, (todo, runs) = start(ctx)
+    for v in ("reading.damper." + k for k in untried.damper_readings(ctx.track("stiff", BAY, True))):
         ctx.results[analysis.rough_key(ctx, "stiff", BAY, False, variant=v)] = \
             ctx.results[analysis.rough_key(ctx, "stiff", BAY, False)]
-    todo = [(k, c) for k, c in jobs if k not in ctx.results]
-    for (k, _), r in zip(todo, tasks.run([c for _, c in todo], ctx.pool, workers=ctx.workers)):
+    for (k, _), r in zip(todo, runs.result()):
         ctx.results[k] = r
     # Eq. 16 as printed: the fixed-point kernel, smooth rail
     key = analysis.smooth_key(ctx, "stiff", BAY, False, EQ16)
     if key not in ctx.results:
-        ctx.results[key], ctx.cache["eq16_checks"] = start(ctx).result()
+        ctx.results[key], ctx.cache["eq16_checks"] = eq16.result()
 
 
 def _eq16_run(s):
@@ -147,8 +155,15 @@ def _eq16_run(s):
 
 
 def start(ctx):
-    """Start Eq. 16's run (on the report's pool, if any)."""
-    return ctx.background(("eq16",), _eq16_run, ctx.settings)
+    """Start the readings' runs that the sweep does not make, and Eq. 16's
+    run (on the report's pool, if any): (Eq. 16's future, (jobs, their
+    tasks.Gathered))."""
+    if "readings-start" not in ctx.cache:
+        sweep = {k for k, _ in build_cases(ctx.settings)}
+        todo = [(k, c) for k, c in _jobs(ctx) if k not in sweep]
+        ctx.cache["readings-start"] = (todo, tasks.start_cases(ctx, "readings",
+                                                               [c for _, c in todo]))
+    return ctx.background(("eq16",), _eq16_run, ctx.settings), ctx.cache["readings-start"]
 
 
 #: the variant key of Eq. 16's run
