@@ -20,6 +20,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # before pyplot: no display, deterministic raster output
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import artist as martist  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.container import BarContainer, ErrorbarContainer  # noqa: E402
@@ -200,6 +201,35 @@ def rendering_on(executor):
         _RENDERER.pop()
 
 
+@contextlib.contextmanager
+def _tight_boxes_once():
+    """Within the block, each artist's layout box is measured once per
+    renderer: the tight layout measures every axes twice, the second time
+    (to fit its rect) at the same positions, which is half its time.  The
+    boxes are matplotlib's own (artist._get_tightbbox_for_layout_only),
+    so the layout, and the PNG, are the same."""
+    orig = getattr(martist, "_get_tightbbox_for_layout_only", None)
+    if orig is None:  # another matplotlib: measure as it does
+        yield
+        return
+    memo = {}
+
+    def once(obj, *args, **kwargs):
+        try:
+            key = (id(obj), args, tuple(sorted(kwargs.items())))
+            hash(key)
+        except TypeError:  # an unhashable argument: not memoised
+            return orig(obj, *args, **kwargs)
+        if key not in memo:
+            memo[key] = (obj, orig(obj, *args, **kwargs))  # obj kept: its id stays its own
+        return memo[key][1]
+    martist._get_tightbbox_for_layout_only = once
+    try:
+        yield
+    finally:
+        martist._get_tightbbox_for_layout_only = orig
+
+
 def render_png(fig) -> str:
     """The PNG data URI of a figure (reproducible bytes: no Software tag,
     the page's palette); runs in a worker process or in this one."""
@@ -210,7 +240,8 @@ def render_png(fig) -> str:
     # saves that extra draw, about a fifth of a figure's time
     engine = fig.get_layout_engine()
     if engine is not None:
-        engine.execute(fig)
+        with _tight_boxes_once():
+            engine.execute(fig)
         fig.set_layout_engine("none")
     fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
     plt.close(fig)

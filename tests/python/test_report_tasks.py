@@ -70,3 +70,29 @@ def test_background_tasks_run_once_per_key_with_or_without_a_pool(reports):
     job = ctx.background("k", lambda x: calls.append(x) or 2 * x, 21)
     assert calls == [] and ctx.background("k", None) is job  # lazy, once per key
     assert job.result() == 42 and job.result() == 42 and calls == [21]
+
+
+def test_started_cases_and_thread_jobs_give_the_same_results_with_and_without_a_pool(reports):
+    """tasks.start_cases queues the kernel groups once per key (the same
+    numbers as tasks.run, in the cases' order); tasks.in_thread runs a job
+    on a thread with a pool, when asked without one."""
+    from wheelrail.sweep import default_executor
+    from reports import tasks
+    from reports.context import Context
+    from reports.settings import QUICK
+    cases = _cases()
+    ref = tasks.run(cases, workers=1)
+    here = Context(QUICK)
+    started = tasks.start_cases(here, "t", cases)
+    assert tasks.start_cases(here, "t", cases).futures == started.futures  # once per key
+    job = tasks.in_thread(here, ("j",), lambda c: tasks.start_cases(c, "t", cases).result(), here)
+    with default_executor(2) as pool:
+        pooled = Context(QUICK, pool=pool, workers=2)
+        queued = tasks.start_cases(pooled, "t", cases)
+        on_thread = tasks.in_thread(pooled, ("j",), lambda: queued.result())
+        got = queued.result()
+        assert on_thread.result() is not None
+        tasks.stop_threads(pooled)
+    for a, b, c, d in zip(ref, started.result(), job.result(), got):
+        assert a.same_numbers(b) and a.same_numbers(c) and a.same_numbers(d)
+    assert [r.case for r in got] == cases
