@@ -107,6 +107,11 @@ class _Sweep:
         pairs = build_cases(ctx.settings)
         self.keys, self.log, self.t0 = [k for k, _ in pairs], log, time.perf_counter()
         self.handle = tasks.start_cases(ctx, "sweep", [c for _, c in pairs])
+        ctx.cache["sweep"] = self  # for the sections that need one case early (case())
+
+    def case(self, key):
+        """The result of one case of the sweep (waits for its kernel group only)."""
+        return self.handle.one(self.keys.index(key))
 
     def result(self):
         results = self.handle.result()

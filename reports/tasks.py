@@ -139,6 +139,13 @@ class Gathered:
     def done(self) -> bool:
         return all(getattr(f, "done", lambda: False)() for f in self.futures)
 
+    def one(self, i):
+        """The result of case i alone (waits for its kernel group only)."""
+        for fut, g in zip(self.futures, self.index):
+            if i in g:
+                return fut.result()[g.index(i)]
+        raise IndexError(f"case {i}: not among the {self.n} cases")
+
     def result(self):
         out = [None] * self.n
         for fut, g in zip(self.futures, self.index):

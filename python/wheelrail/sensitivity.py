@@ -40,6 +40,7 @@ import numpy as np
 
 from . import checks, params as P, quantities as Q
 from .checks import invalid
+from .contact import RunArrays
 from .evaluation import (FeatureOptions, StaticTask, point_case, reduce_run, without_dampers)
 from .sweep import Case, TrackSpec, sweep
 from .track import Track
@@ -139,6 +140,23 @@ def _outputs(results, qs):
     return out
 
 
+def _given(base_runs, base_tasks):
+    """{task: result} of the base point's runs given by the caller."""
+    if base_runs is None:
+        return {}
+    if not isinstance(base_runs, dict):
+        raise invalid(f"base_runs = {checks.shown(base_runs)}: expected a dict "
+                      "{'smooth' | 'rough' | 'rough0': CaseResult}")
+    out = {}
+    for name, r in base_runs.items():
+        if name not in ("smooth", "rough", "rough0"):
+            raise invalid(f"base_runs: key {name!r}: expected 'smooth', 'rough' or 'rough0'")
+        if name in base_tasks:  # a run the quantities do not need is ignored
+            checks.instance(r, RunArrays, f"base_runs[{name!r}]", "a run result (wr.sweep)")
+            out[base_tasks[name]] = r
+    return out
+
+
 def _base_value(q, out):
     v = out.get(q.source, {}).get(q.key)
     return float("nan") if v is None else float(v)
@@ -146,7 +164,8 @@ def _base_value(q, out):
 
 def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP,
                 features: FeatureOptions | dict | None = None, lines_per_band: int = 64,
-                executor=None, workers: int | None = None, progress=None) -> Sensitivity:
+                executor=None, workers: int | None = None, progress=None,
+                base_runs: dict | None = None) -> Sensitivity:
     """Elasticities d ln q / d ln p (see the module doc).
 
     track       a wr.Track (or anything wr.TrackSpec.of accepts)
@@ -162,6 +181,12 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
     features    where the receptance features are searched (FeatureOptions
                 or a dict of its fields: x, xi, fmin, fmax, n)
     executor, workers, progress   as for wr.sweep
+    base_runs   runs of the base point already made elsewhere (e.g. in a
+                larger sweep), reused instead of run again: {"smooth" |
+                "rough" | "rough0": CaseResult}, each the result of the case
+                this function would run there (the track, the case's fields;
+                "rough0": the track without its dampers).  Only their
+                numbers are read.
     """
     track = TrackSpec.of(track).build() if not isinstance(track, Track) else track
     qs = Q.parse_list(quantities)
@@ -187,9 +212,12 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
                 points.append(P.apply(track, [(p, math.exp(sign * hh))], wheel0))
     per_point = [_tasks_of(pt, qs, template, fopts, bands, lines_per_band, track.bay)
                  for pt in points]
-    unique = list(dict.fromkeys(t for tasks in per_point for t in tasks.values()))
+    given = _given(base_runs, per_point[0])
+    unique = [t for t in dict.fromkeys(t for tasks in per_point for t in tasks.values())
+              if t not in given]
     results = dict(zip(unique, sweep(unique, executor=executor, workers=workers,
                                      progress=progress)))
+    results.update(given)
     outs = [_outputs({k: results[t] for k, t in tasks.items()}, qs) for tasks in per_point]
 
     nq, npar = len(qs), len(ps)

@@ -92,11 +92,16 @@ def _fit_and_start(ctx):
 
 
 def _sensitivity(ctx):
-    """The sensitivity table's elasticities (wr.sensitivity on the pool)."""
+    """The sensitivity table's elasticities (wr.sensitivity on the pool); the
+    base point's smooth run is the sweep's (the same case: Table 1's track,
+    the main speed, the report's settings)."""
+    key = analysis.smooth_key(ctx, "stiff", BAY, False)
+    sweep = ctx.cache.get("sweep")
+    base = sweep.case(key) if sweep is not None else ctx.results.get(key)
     return wr.sensitivity(ctx.track("stiff", BAY, False), ["harmonic1", "resonance1.f_hz",
                           "antiresonance1.f_hz", "resonance2.f_hz"], SENS, case=_case(
                           ctx, ctx.track("stiff", BAY, False)), executor=ctx.pool,
-                          workers=ctx.workers)
+                          workers=ctx.workers, base_runs=None if base is None else {"smooth": base})
 
 
 def start(ctx):

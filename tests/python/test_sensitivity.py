@@ -135,3 +135,22 @@ def test_bad_step():
         wr.sensitivity(t, ["pinned_pinned.f_hz"], ["bay"], step=0.5, workers=1)
     with pytest.raises(wr.WrValueError, match="step"):
         wr.sensitivity(t, ["pinned_pinned.f_hz"], ["bay"], step=-0.01, workers=1)
+
+
+def test_base_runs_are_reused_with_the_same_numbers(damped):
+    """A base-point run made elsewhere (here: the same wr.Case run by
+    wr.sweep) gives the elasticities of the run made by sensitivity itself;
+    a bad base_runs is refused by name."""
+    plain = wr.Track.paper("stiff", 0.544)
+    case = dict(speed=60, length=10 * 0.544, memory=0.03, f_max=2500, step=0.008)
+    s0 = wr.sensitivity(plain, ["harmonic1"], ["sleeper.k_pad"], case=case, workers=1)
+    base = wr.sweep([wr.Case(wr.TrackSpec.of(plain), kind="smooth", **case)], workers=1)[0]
+    s1 = wr.sensitivity(plain, ["harmonic1"], ["sleeper.k_pad"], case=case, workers=1,
+                        base_runs={"smooth": base})
+    assert np.array_equal(s0.elasticity, s1.elasticity) and np.array_equal(s0.values, s1.values)
+    with pytest.raises(wr.WrValueError, match="base_runs: key 'smoth'"):
+        wr.sensitivity(plain, ["harmonic1"], ["sleeper.k_pad"], case=case, workers=1,
+                       base_runs={"smoth": base})
+    with pytest.raises(wr.WrValueError, match="base_runs"):
+        wr.sensitivity(plain, ["harmonic1"], ["sleeper.k_pad"], case=case, workers=1,
+                       base_runs=[base])
