@@ -4,10 +4,10 @@ Jinja2 templates into one self-contained HTML file.
     from reports import build_report
     path = build_report("build/report", quick=False, workers=None)
 
-The cases (independent moving-wheel runs) go through ``wr.sweep`` on a
-process pool (or the executor given); meanwhile this process computes the
-figures that need no run (roughness, receptance, Green's functions, decay
-rates).  Results do not depend on the number of workers.
+The cases (independent moving-wheel runs) are queued on a process pool (or
+the executor given) grouped by kernel (reports.tasks), then every section's
+independent work (STARTS); meanwhile this process computes the figures, in
+COMPUTE_ORDER.  Results do not depend on the number of workers.
 """
 from __future__ import annotations
 
