@@ -108,6 +108,19 @@ class _Sweep:
         self.keys, self.log, self.t0 = [k for k, _ in pairs], log, time.perf_counter()
         self.handle = tasks.start_cases(ctx, "sweep", [c for _, c in pairs])
         ctx.cache["sweep"] = self  # for the sections that need one case early (case())
+        self._done, self._lock = 0, threading.Lock()
+        for fut in self.handle.futures:  # progress lines as the groups complete (pool futures)
+            if hasattr(fut, "add_done_callback"):
+                fut.add_done_callback(self._progress)
+
+    def _progress(self, fut):
+        if hasattr(fut, "exception") and (fut.cancelled() or fut.exception() is not None):
+            return  # a failed group: its error comes with result()
+        with self._lock:
+            for r in fut.result():
+                self._done += 1
+                self.log(f"case {self._done:2d}/{len(self.keys)}: {r.case.describe()}  (kernel "
+                         f"{r.kernel_seconds:.2f} s, run {r.run_seconds:.2f} s)")
 
     def case(self, key):
         """The result of one case of the sweep (waits for its kernel group only)."""
@@ -115,6 +128,9 @@ class _Sweep:
 
     def result(self):
         results = self.handle.result()
+        if self._done == 0:  # run in this process (no pool): the lines now
+            for fut in self.handle.futures:
+                self._progress(fut)
         return dict(zip(self.keys, results)), time.perf_counter() - self.t0
 
 
