@@ -183,8 +183,8 @@ def _figure_sections(ctx, sweep, log, timings):
 #: tasks.start_cases, tasks.in_thread), so that the workers never wait for
 #: this process.  The pool runs its tasks in that order: the work this
 #: process needs first comes first.
-STARTS = (noise.start, stretch.start, causal.start, explain.start, readings.start, multiwheel.start_convergence,
-          convergence.start)
+STARTS = (noise.start, stretch.start, causal.start, explain.start, readings.start,
+          multiwheel.start_convergence, convergence.start)
 
 
 def build_report(out_dir="build/report", quick=False, workers=None, executor=None, log=None,
