@@ -3,8 +3,6 @@ roughness sampled once per process, results bit-identical to Case.run and
 to a serial run whatever the pool."""
 import wheelrail as wr
 
-from test_report_parts import reports  # noqa: F401  (the fixture: the source tree's reports)
-
 
 def _cases():
     # reduced settings: two tracks, a smooth and two rough runs of each, and
