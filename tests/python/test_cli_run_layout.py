@@ -51,6 +51,24 @@ def test_run_and_stretch_commands_are_one_model(cli, tmp_path):
     assert sa.read_text() == sb.read_text()        # the same envelope file
 
 
+def test_a_vehicle_over_a_layout_is_wr_simulate_with_that_vehicle(cli, tmp_path):
+    """--wheels N --spacing A over a stretch: the per-wheel CSV of a
+    vehicle's run, the same numbers as wr.simulate with wr.Vehicle.wheels."""
+    out = tmp_path / "q.csv"
+    r = cli("run", *SOFT, "--finite-bays", "12", *FAST, "--wheels", "2", "--spacing", "1.8",
+            "-o", out)
+    assert r.returncode == 0, r.stderr
+    header = out.read_text().splitlines()[0].split(",")
+    assert header[:4] == ["t_s", "x_m", "contact_force_n_0", "contact_force_n_1"]
+    q = np.loadtxt(out, delimiter=",", skiprows=1)
+    track = wr.Track.paper("soft", 0.6).causal_twin()
+    layout = wr.FiniteTrack.from_periodic(track, 12, first_bay=-6)
+    res = wr.simulate(layout, vehicle=wr.Vehicle.wheels([0.0, 1.8]), speed=40.0, length=1.0,
+                      f_max=2000.0)
+    # the CSV's 10 significant digits
+    assert np.allclose(q[:, 2:4], res.contact_force, rtol=1e-9, atol=0)
+
+
 def test_summary_reports_the_supports_peaks(cli):
     import json
     r = cli("run", *SOFT, "--finite-bays", "10", *FAST, "--roughness", "paper")
@@ -67,8 +85,8 @@ def test_summary_reports_the_supports_peaks(cli):
     (("--damping", "causal", "--layout", "/nonexistent/layout.toml"), ("layout.toml",)),
     (("--damping", "causal", "--layout", HANGING, "--finite-bays", "4"), ("exclusive",)),
     (("--damping", "causal", "--layout", HANGING, "--memory", "0.1"), ("--memory",)),
-    (("--damping", "causal", "--layout", HANGING, "--wheels", "2", "--spacing", "2"),
-     ("--wheels",)),
+    (("--damping", "causal", "--layout", HANGING, "--wheels", "2", "--spacing", "30"),
+     ("vehicle", "stay on the stretch")),                 # a vehicle longer than the stretch
     (("--damping", "causal", "--layout", HANGING, "--x0", "40"), ("x0",)),
     (("--damping", "causal", "--layout", HANGING, "--length", "30"), ("length",)),
     (("--x0", "1.0"), ("--layout",)),                      # a stretch option alone

@@ -1,21 +1,22 @@
-"""`wheelrail run --layout FILE.toml` (or --finite-bays N): the wheel over a
-finite stretch in the time domain (wr.simulate on a wr.FiniteTrack,
+"""`wheelrail run --layout FILE.toml` (or --finite-bays N): the wheel, or a
+vehicle (--vehicle FILE.toml, --wheels N --spacing A), over a finite
+stretch in the time domain (wr.simulate on a wr.FiniteTrack,
 docs/stretch.md) instead of the periodic track.  The run's CSV as on the
-periodic track, the summary with the supports' peaks, and --supports
-FILE.csv: every support's envelope (pad and ballast force, sleeper
-displacement), also written by `wheelrail stretch`."""
+periodic track (per wheel for a vehicle), the summary with the supports'
+peaks, and --supports FILE.csv: every support's envelope (pad and ballast
+force, sleeper displacement), also written by `wheelrail stretch`."""
 import sys
 
 from ..atomicfile import check_target
 from ..simulation import simulate
 from .common import json_summary, output, printable, to_stdout
+from .vehicle_options import vehicle_from_args, write_wheels
 
 #: the envelope columns of --supports: (quantity, unit)
 SUPPORT_COLUMNS = (("pad_force", "n"), ("ballast_force", "n"), ("sleeper", "m"))
 
 #: options of the periodic kernel method that a finite stretch does not take
-PERIODIC_ONLY = (("memory", "--memory"), ("vehicle", "--vehicle"), ("wheels", "--wheels"),
-                 ("spacing", "--spacing"))
+PERIODIC_ONLY = (("memory", "--memory"),)
 
 
 def add_stretch_run_options(p):
@@ -33,12 +34,12 @@ def add_stretch_run_options(p):
 
 
 def refuse_periodic_only(args):
-    """A finite stretch takes no kernel memory and no vehicle: refuse them
-    by name rather than ignore them."""
+    """A finite stretch has no kernel, so no kernel memory: refuse it by
+    name rather than ignore it."""
     given = [flag for name, flag in PERIODIC_ONLY if getattr(args, name, None) is not None]
     if given:
         raise ValueError(f"{', '.join(given)}: not available over a finite stretch "
-                         "(--layout/--finite-bays runs one wheel in the time domain, no kernel)")
+                         "(--layout/--finite-bays runs in the time domain, no kernel)")
 
 
 def write_supports(path, x, envelope):
@@ -65,17 +66,23 @@ def supports_summary(res) -> dict:
 
 
 def run_layout(args, layout, roughness, wheel):
-    """One wheel over the finite stretch `layout` with run's options."""
+    """One wheel, or the vehicle of --vehicle / --wheels, over the finite
+    stretch `layout` with run's options."""
     refuse_periodic_only(args)
     if args.supports and not to_stdout(args.supports):
         check_target(args.supports, "--supports")
+    vehicle = vehicle_from_args(args)
     res = simulate(layout, speed=args.speed, roughness=roughness, length=args.length,
-                   step=args.step, wheel=wheel, start=args.start, f_max=args.fmax, x0=args.x0,
-                   element=args.element)
+                   step=args.step, start=args.start, f_max=args.fmax, x0=args.x0,
+                   element=args.element, **({"vehicle": vehicle} if vehicle is not None
+                                            else {"wheel": wheel}))
     # after the run: a refusal (a hysteretic law, a bad x0) stays one line
-    print(f"wheelrail run: {printable(layout.name)} (finite stretch, time domain), "
+    who = "" if vehicle is None else f"{printable(vehicle.name)}, "
+    print(f"wheelrail run: {printable(layout.name)} (finite stretch, time domain), {who}"
           f"{args.speed:g} m/s, {res.x[-1] - res.x[0] + res.step:g} m", file=sys.stderr)
-    if args.output:
+    if args.output and vehicle is not None:
+        write_wheels(args.output, res)
+    elif args.output:
         with output(args.output) as out:
             out.write("t_s,x_m,contact_force_n,rail_displacement_m,wheel_displacement_m,"
                       "roughness_m\n")

@@ -40,6 +40,19 @@ QUANTITIES = (("contact_force", "n", "%.10e"), ("rail_displacement", "m", "%.10e
               ("wheel_displacement", "m", "%.10e"), ("roughness", "m", "%.10e"))
 
 
+def write_wheels(path, res):
+    """A several-wheel run's CSV: t, x, then each QUANTITIES column per wheel."""
+    N = res.n_wheels
+    with output(path) as out:
+        out.write(",".join(["t_s", "x_m"] + [f"{q}_{u}_{i}" for q, u, _ in QUANTITIES
+                                             for i in range(N)]) + "\n")
+        cols = [res.t, res.x] + [getattr(res, q)[:, i] for q, _, _ in QUANTITIES
+                                 for i in range(N)]
+        fmt = ",".join(["%.10g", "%.10g"] + [f for _, _, f in QUANTITIES for _ in range(N)])
+        for row in zip(*cols):
+            out.write(fmt % row + "\n")
+
+
 def run_vehicle(args, track, vehicle, roughness, wheel_radius=None):
     res = simulate(track, vehicle=vehicle, speed=args.speed, roughness=roughness,
                    length=args.length, step=args.step, memory=args.memory,
@@ -47,15 +60,7 @@ def run_vehicle(args, track, vehicle, roughness, wheel_radius=None):
     print(f"wheelrail run: {printable(track.name)}, {printable(vehicle.name)}, {args.speed:g} m/s, {args.length:g} m",
           file=sys.stderr)
     if args.output:
-        N = res.n_wheels
-        with output(args.output) as out:
-            out.write(",".join(["t_s", "x_m"] + [f"{q}_{u}_{i}" for q, u, _ in QUANTITIES
-                                                 for i in range(N)]) + "\n")
-            cols = [res.t, res.x] + [getattr(res, q)[:, i] for q, _, _ in QUANTITIES
-                                     for i in range(N)]
-            fmt = ",".join(["%.10g", "%.10g"] + [f for _, _, f in QUANTITIES for _ in range(N)])
-            for row in zip(*cols):
-                out.write(fmt % row + "\n")
+        write_wheels(args.output, res)
     summary = res.summary()
     summary.update({"track": track.name, "roughness": args.roughness, "seed": args.seed})
     print(json_summary(summary), file=sys.stderr if args.output == "-" else sys.stdout)
