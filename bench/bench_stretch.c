@@ -54,7 +54,11 @@ int main(void)
         return 1;
     }
     t0 = bench_now();
-    wr_stretch_run(s, (size_t)n, r, Q, NULL, NULL);
+    if (wr_stretch_run(s, (size_t)n, r, Q, NULL, NULL) < 0) {
+        printf("run failed: %s\n", wr_stretch_errmsg(s));
+        wr_stretch_destroy(s);
+        return 1;
+    }
     t_run = bench_now() - t0;
     cpu_s = (double)clock() / CLOCKS_PER_SEC - c0;
     wr_stretch_get_info(s, &info);

@@ -262,7 +262,7 @@ def fig_hanging(ctx, spec=None):
                  f"+{100 * d_lit:.0f}", f"+{100 * d_lit:.0f}"])
     lo, hi = speeds[0], speeds[-1]
     free = res[("hanging", "removed", HANGING_SPEED)]
-    sink = float(np.max(np.abs(free["sleeper"][np.argmin(np.abs(free["x"] - sc.HANGING_AT))])))
+    sink = abs(float(free["sleeper"][np.argmin(np.abs(free["x"] - sc.HANGING_AT))]))
     summary = (f"Removing one sleeper's ballast raises its neighbours' ballast force by "
                f"{_span(rise['removed', hi])} at {hi:g} m/s ({_span(rise['removed', lo])} at "
                f"{lo:g} m/s); over a {1e3 * sc.HANGING_GAP:g} mm gap that closes under the wheel, "
