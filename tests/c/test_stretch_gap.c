@@ -206,10 +206,13 @@ static void energy(void)
     printf("# energy with a gap: %.4g J after the pulse (work %.4g J), drift %.3g over 0.5 s, "
            "peak ballast force %.0f N\n", E0, en.work, drift, fmax_b);
     wrt_check(fmax_b > 0, "the gap closes (%.0f N)", fmax_b);
-    wrt_check(fabs(en.work / E0 - 1) < 1e-3, "the energy is the work of the force (%.4g J)",
-              en.work);
-    /* measured 2e-4: the switching steps' error, second order in dt */
-    wrt_check(drift < 1e-3, "energy kept to the switching error over 0.5 s (%.3g)", drift);
+    /* the work equals the energy after the pulse to rounding (measured
+     * 6e-14); afterwards the energy drifts only
+     * in the few steps in which the contact switches (second order in dt;
+     * measured 1.0e-5): ten times that */
+    wrt_check(fabs(en.work / E0 - 1) < 1e-10, "the energy is the work of the force (%.4g J, "
+              "%.2g)", en.work, fabs(en.work / E0 - 1));
+    wrt_check(drift < 1e-4, "energy kept to the switching error over 0.5 s (%.3g)", drift);
     wr_stretch_destroy(s);
 }
 
