@@ -14,36 +14,93 @@
 #include "track/track_internal.h"
 #include "rail/rail_internal.h"
 
-/* Solve the n x n complex system A x = b in place (partial pivoting). */
-static int dense_solve(size_t n, wr_cplx *A, wr_cplx *b)
+/* The dense solve below is Gaussian elimination with partial pivoting,
+ * done by blocks of columns so that its cubic work reads the matrix from
+ * cache rather than memory (a row of 1 600 supports is 40 MB; unblocked,
+ * each pivot streamed the whole rest of it).  Every entry receives the same
+ * updates in the same order as in the unblocked loop, each written in the
+ * same real arithmetic as the complex product, so the result is the same to
+ * the bit: only the order in which entries are visited changes. */
+#define LU_BLOCK 16
+
+/* row[0..m) -= f * pivot_row[0..m).  Real arithmetic (a complex number is
+ * two doubles, C99 6.2.5): the products and sums of the complex expression
+ * without C99 Annex G's NaN check after each product, which would keep the
+ * compiler from vectorising the loop. */
+static void row_update(size_t m, wr_cplx f, const wr_cplx *pivot_row, wr_cplx *row)
 {
-    size_t i, j, k;
-    for (k = 0; k < n; k++) {
+    const double *p = (const double *)pivot_row;
+    double *r = (double *)row, fr = creal(f), fi = cimag(f);
+    size_t j;
+    for (j = 0; j < m; j++) {
+        double pr = p[2 * j], pi = p[2 * j + 1];
+        r[2 * j] -= fr * pr - fi * pi;
+        r[2 * j + 1] -= fr * pi + fi * pr;
+    }
+}
+
+static void swap_rows(size_t n, wr_cplx *A, wr_cplx *b, size_t r, size_t s)
+{
+    size_t j;
+    wr_cplx t;
+    for (j = 0; j < n; j++) {
+        t = A[r * n + j];
+        A[r * n + j] = A[s * n + j];
+        A[s * n + j] = t;
+    }
+    t = b[r];
+    b[r] = b[s];
+    b[s] = t;
+}
+
+/* Eliminate columns k0..k1-1 below the diagonal: pivot search, row swaps,
+ * the multipliers kept in place of the zeros they make, updates applied to
+ * the panel's own columns and to b only. */
+static int factor_panel(size_t n, wr_cplx *A, wr_cplx *b, size_t k0, size_t k1)
+{
+    size_t i, k;
+    for (k = k0; k < k1; k++) {
         size_t piv = k;
-        wr_cplx t;
         for (i = k + 1; i < n; i++)
             if (cabs(A[i * n + k]) > cabs(A[piv * n + k]))
                 piv = i;
         if (!(cabs(A[piv * n + k]) > 0))
             return -1;
-        if (piv != k) {
-            for (j = 0; j < n; j++) {
-                t = A[k * n + j];
-                A[k * n + j] = A[piv * n + j];
-                A[piv * n + j] = t;
-            }
-            t = b[k];
-            b[k] = b[piv];
-            b[piv] = t;
-        }
+        if (piv != k)
+            swap_rows(n, A, b, k, piv);
         for (i = k + 1; i < n; i++) {
             wr_cplx f = A[i * n + k] / A[k * n + k];
+            A[i * n + k] = f;
             if (f == 0)
                 continue;
-            for (j = k + 1; j < n; j++)
-                A[i * n + j] -= f * A[k * n + j];
+            row_update(k1 - k - 1, f, &A[k * n + k + 1], &A[i * n + k + 1]);
             b[i] -= f * b[k];
         }
+    }
+    return 0;
+}
+
+/* Apply the panel's multipliers to the columns right of it: first to the
+ * panel's own rows (each by the rows above it in the panel), then to every
+ * row below. */
+static void update_right(size_t n, wr_cplx *A, size_t k0, size_t k1)
+{
+    size_t i, k;
+    for (i = k0 + 1; i < n; i++)
+        for (k = k0; k < k1 && k < i; k++)
+            if (A[i * n + k] != 0)
+                row_update(n - k1, A[i * n + k], &A[k * n + k1], &A[i * n + k1]);
+}
+
+/* Solve the n x n complex system A x = b in place (A is overwritten). */
+static int dense_solve(size_t n, wr_cplx *A, wr_cplx *b)
+{
+    size_t i, j, k0;
+    for (k0 = 0; k0 < n; k0 += LU_BLOCK) {
+        size_t k1 = k0 + LU_BLOCK < n ? k0 + LU_BLOCK : n;
+        if (factor_panel(n, A, b, k0, k1))
+            return -1;
+        update_right(n, A, k0, k1);
     }
     for (i = n; i-- > 0;) {
         wr_cplx s = b[i];
