@@ -116,6 +116,13 @@ def run(layout, speed: float = 40.0, roughness=None, length=None, step=None,
                          supports=supports, info=info)
 
 
+def _lost_per_wheel(force):
+    """Steps in which each wheel's contact force is zero: the stretch counts
+    steps in which any wheel is off the rail (its `lost_steps`), the result
+    reports them wheel by wheel, as the periodic several-wheel run does."""
+    return np.count_nonzero(force == 0, axis=0).astype(np.int64)
+
+
 def _run_vehicle(layout, vehicle, speed, roughness, length, step, start, f_max, x0, element):
     """A vehicle's wheels over the stretch: x0 is the vehicle's reference
     point (its offset 0; default: its rearmost wheel 2 m into the stretch)."""
@@ -141,10 +148,9 @@ def _run_vehicle(layout, vehicle, speed, roughness, length, step, start, f_max, 
     envelope = model.envelope()
     info = model.info()
     supports = {"x": model.support_x.copy(), **{q: envelope[q] for q in QUANTITIES}}
-    N = vehicle.n_wheels
     return StretchTrainResult(t=k * dt, x=x0 + k * step, contact_force=out["force"],
                               rail_displacement=out["rail"], wheel_displacement=out["wheel"],
                               roughness=r, dt=dt, step=step, speed=speed, vehicle=vehicle,
                               static_loads=vehicle.static_loads(), start=start, track=layout,
-                              lost_contact_steps=np.full(N, int(info["lost_steps"])),
+                              lost_contact_steps=_lost_per_wheel(out["force"]),
                               flags=int(out["flags"]), supports=supports, info=info)
