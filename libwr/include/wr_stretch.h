@@ -218,6 +218,9 @@ typedef struct wr_stretch_energy {
 } wr_stretch_energy;
 WR_API int wr_stretch_get_energy(const wr_stretch *s, wr_stretch_energy *e);
 
+/** steps: steps taken; lost_steps: those in which at least one loaded
+ *  wheel was off the rail (zero contact force; per wheel, count the zeros of
+ *  its force); solves: solutions with the factor (one matrix factorised once). */
 typedef struct wr_stretch_info {
     size_t n_dof, n_nodes, n_elements, nnz_factor, steps, lost_steps, solves;
     double element;       /* longest element, m */
