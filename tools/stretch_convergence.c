@@ -3,12 +3,16 @@
  * 40 m/s over the causal twin of the soft-pad track (0.6 m bays, 20 bays,
  * 10 m buffers), 2 mm steps (or that over `sub` stretch steps per kernel
  * step), both started from rest, smooth or rough rail (the cross-check's
- * 5 um at 0.2 m and 2.5 um at 0.05 m).  Prints, per element, the RMS force
- * difference over the RMS of the kernel force's dynamic part in the window
- * 4 m after the start to 2 m before the end (docs/stretch_validation.md,
- * section 5).
+ * 5 um at 0.2 m and 2.5 um at 0.05 m), or (rough = 2) a single 1 um line
+ * at 13 mm (3.08 kHz at 40 m/s, no multiple of the elements' passing
+ * frequencies).  Prints, per element, the RMS force difference over the
+ * RMS of the kernel force's dynamic part in the window 4 m after the start
+ * to 2 m before the end, split into the wheel within two elements of a
+ * sleeper and elsewhere (each over the whole window's dynamic part); with
+ * rough = 2 also the difference of the two forces' 3.08 kHz lines over the
+ * kernel's (docs/stretch_validation.md, section 5).
  *     make build/tools/stretch_convergence
- *     build/tools/stretch_convergence [rough 0|1] [sub] element_m ... */
+ *     build/tools/stretch_convergence [rough 0|1|2] [sub] element_m ... */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +24,7 @@
 #define BAYS 20
 #define BAY 0.6
 #define TWO_PI 6.283185307179586
+#define LINE 0.013 /* m: the single line's wavelength (rough = 2) */
 
 /* The stretch's force at the kernel's steps (r at them, linear between). */
 static int run_stretch(const wr_track_config *tc, double element, int sub, const double *r,
@@ -83,7 +88,8 @@ int main(int argc, char **argv)
     K = wr_kernel_create(t, &kc, NULL);
     for (k = 0; k <= n; k++) { /* r[k]: at the kernel's step k (t = k dt) */
         double x = k * STEP;
-        double z = 5e-6 * (sin(TWO_PI * x / 0.2) + 0.5 * sin(TWO_PI * x / 0.05));
+        double z = rough == 2 ? 1e-6 * sin(TWO_PI * x / LINE)
+                              : 5e-6 * (sin(TWO_PI * x / 0.2) + 0.5 * sin(TWO_PI * x / 0.05));
         r[k] = rough ? z * fmin(1.0, x) : 0.0;
     }
     wr_contact_config_init(&cc);
@@ -95,18 +101,32 @@ int main(int argc, char **argv)
         return 1;
     }
     for (a = 3; a < argc; a++) {
-        double h = atof(argv[a]), mean = 0, dyn = 0, dif = 0;
+        double h = atof(argv[a]), mean = 0, dyn = 0, dif = 0, near = 0;
+        double lk[2] = {0, 0}, ld[2] = {0, 0};
         if (run_stretch(&tc, h, sub, r, n, Q))
             return 1;
         for (k = k0; k < k1; k++)
             mean += Qk[k + 1] / (k1 - k0);
         for (k = k0; k < k1; k++) {
+            /* the wheel at step k + 1, from the first sleeper (a bay's start) */
+            double x = (k + 1) * STEP + 1.0, ph = TWO_PI * (k + 1) * STEP / LINE;
+            double d = fabs(fmod(x + 0.5 * BAY, BAY) - 0.5 * BAY), e = Q[k] - Qk[k + 1];
             dyn += (Qk[k + 1] - mean) * (Qk[k + 1] - mean);
-            dif += (Q[k] - Qk[k + 1]) * (Q[k] - Qk[k + 1]);
+            dif += e * e;
+            near += d < 2 * h ? e * e : 0.0;
+            lk[0] += (Qk[k + 1] - mean) * cos(ph);
+            lk[1] += (Qk[k + 1] - mean) * sin(ph);
+            ld[0] += e * cos(ph);
+            ld[1] += e * sin(ph);
         }
         printf("%s rail, element %.4g m, step %.3g mm: RMS difference %.4f of the dynamic part "
-               "(%.1f N RMS)\n", rough ? "rough" : "smooth", h, STEP * 1e3 / sub, sqrt(dif / dyn),
-               sqrt(dyn / (k1 - k0)));
+               "(%.1f N RMS); within 2 elements of a sleeper %.4f, elsewhere %.4f",
+               rough == 2 ? "one-line" : rough ? "rough" : "smooth", h, STEP * 1e3 / sub,
+               sqrt(dif / dyn), sqrt(dyn / (k1 - k0)), sqrt(near / dyn),
+               sqrt((dif - near) / dyn));
+        if (rough == 2)
+            printf("; line %.4f of the kernel's", hypot(ld[0], ld[1]) / hypot(lk[0], lk[1]));
+        printf("\n");
     }
     wr_contact_destroy(c);
     wr_kernel_destroy(K);
