@@ -60,6 +60,14 @@ void wr_kernel_config_init(wr_kernel_config *cfg)
     cfg->builtin_product = 0;
 }
 
+/* What a frequency's factor rows share (computed once per frequency, by
+ * the worker that takes it, not once per block of rows). */
+typedef struct freq_weights {
+    double hat;           /* dw/pi times the hat's transform */
+    wr_cplx half;         /* dw/pi times the half hat's transform */
+    wr_cplx L[2];         /* lambda_j e^{i w P dt}: one cell further */
+} freq_weights;
+
 /* Shared state of one build. */
 typedef struct build {
     const wr_track *track;
@@ -80,6 +88,7 @@ typedef struct build {
     wr_cplx (*R)[2];      /* [chunk*P][2] receiver factors */
     wr_cplx (*S)[2];      /* [chunk*P][2] source factors */
     wr_cplx (*lam)[2];    /* [chunk][2] */
+    freq_weights *fw;     /* [chunk] the frequency's hat weights and lambda e^{i w P dt} */
     double *Ar, *Ai;      /* [P][2*chunk] */
     double *Cr, *Ci;      /* [2*chunk][ncol] */
     double *out;          /* [P][ncol] accumulated ([nc][ncol] when interp) */
@@ -95,6 +104,19 @@ typedef struct build {
 
 static double omega_of(const build *b, size_t f) { return wr__inversion_omega(&b->inv, f); }
 
+/* Frequency i's weights (the same expressions as each block of rows once
+ * evaluated for itself: the same bits). */
+static void frequency_weights(build *b, int i, double om)
+{
+    double wgt = b->inv.dw / WR_PI;
+    freq_weights *fw = &b->fw[i];
+    int j;
+    fw->hat = wgt * wr__hat_ft(om, b->dt);
+    fw->half = wgt * wr__halfhat_ft(om, b->dt);
+    for (j = 0; j < 2; j++)
+        fw->L[j] = b->lam[i][j] * cexp(I * (om * b->P * b->dt));
+}
+
 /* Worker: Bloch separable data for the chunk's frequencies, each taken
  * from the queue (the solver's result does not depend on which worker's
  * solver computes it: tables identical on any thread count). */
@@ -104,9 +126,11 @@ static void task_waves(void *ctx, int w, int nw)
     int i;
     (void)nw;
     while ((i = wr__queue_next(&b->queue)) >= 0) {
-        int st = wr__periodic_bloch_at(b->solvers[w], omega_of(b, b->f0 + (size_t)i), (size_t)b->P,
-                                       b->pos, b->R + (size_t)i * b->P, b->S + (size_t)i * b->P,
-                                       b->lam[i]);
+        double om = omega_of(b, b->f0 + (size_t)i);
+        int st = wr__periodic_bloch_at(b->solvers[w], om, (size_t)b->P, b->pos,
+                                       b->R + (size_t)i * b->P, b->S + (size_t)i * b->P, b->lam[i]);
+        if (!st)
+            frequency_weights(b, i, om);
         if (st) {
             /* stop here: a later success on this solver would clear its
              * message, which create reports */
@@ -143,15 +167,12 @@ static void creep_rows(build *b, size_t i, double om, int lo, int hi)
 static void factor_rows(build *b, int lo, int hi)
 {
     int P = b->P, ncol = b->ncol, R2 = 2 * (int)b->nf, q, n;
-    double wgt = b->inv.dw / WR_PI;
     size_t i;
     for (i = 0; i < b->nf; i++) {
-        double om = omega_of(b, b->f0 + i);
-        double hat = wgt * wr__hat_ft(om, b->dt); /* hat weights: per frequency only */
-        wr_cplx half = wgt * wr__halfhat_ft(om, b->dt), L[2];
+        double om = omega_of(b, b->f0 + i), hat = b->fw[i].hat;
+        wr_cplx half = b->fw[i].half;
+        const wr_cplx *L = b->fw[i].L;
         int j;
-        for (j = 0; j < 2; j++)
-            L[j] = b->lam[i][j] * cexp(I * (om * P * b->dt));
         for (q = lo; q < hi; q++) {
             wr_cplx ep = cexp(I * (om * q * b->dt)), eq = conj(ep), e = ep * hat, gpp = 0;
             for (j = 0; j < 2; j++) {
@@ -438,6 +459,7 @@ static int allocate(build *b, lagwork *lw, wr_kernel *K)
     b->R = malloc((size_t)b->chunk * P * sizeof *b->R);
     b->S = malloc((size_t)b->chunk * P * sizeof *b->S);
     b->lam = malloc((size_t)b->chunk * sizeof *b->lam);
+    b->fw = malloc((size_t)b->chunk * sizeof *b->fw);
     b->Ar = malloc((size_t)P * 2 * b->chunk * sizeof(double));
     b->Ai = malloc((size_t)P * 2 * b->chunk * sizeof(double));
     b->Cr = malloc((size_t)2 * b->chunk * b->ncol * sizeof(double));
@@ -456,7 +478,7 @@ static int allocate(build *b, lagwork *lw, wr_kernel *K)
         if (!b->cgrid || !b->cg0 || !b->cfix)
             return WR_ENOMEM;
     }
-    return (K->table && b->pos && b->R && b->S && b->lam && b->Ar && b->Ai && b->Cr && b->Ci &&
+    return (K->table && b->pos && b->R && b->S && b->lam && b->fw && b->Ar && b->Ai && b->Cr && b->Ci &&
             b->out && b->k0 && b->solvers && b->status && lw->tail && lw->head)
                ? WR_OK
                : WR_ENOMEM;
@@ -587,6 +609,7 @@ static void free_build(build *b, lagwork *lw)
     free(b->R);
     free(b->S);
     free(b->lam);
+    free(b->fw);
     free(b->Ar);
     free(b->Ai);
     free(b->Cr);
