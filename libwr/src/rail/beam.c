@@ -66,10 +66,26 @@ void wr__beam_scaled_system(const wr_beam *b, double L0, double B, wr_cplx A[16]
     wr__mat4_mul(A2, A, A3);
 }
 
+/* cabs(z) < c, as cabs decides it, mostly without its hypot: the squared
+ * modulus (a few ulps off) decides when it lies clearly on one side of c^2
+ * (1e-10 relative is ample room for both roundings), cabs only in the band
+ * between.  NaN, inf, overflow and underflow of the square decide as cabs
+ * does.  The field coefficients ask this six times per position and
+ * frequency of the kernel build. */
+static int abs_below(wr_cplx z, double c)
+{
+    double re = creal(z), im = cimag(z), n2 = re * re + im * im, c2 = c * c;
+    if (n2 < c2 * (1 - 1e-10))
+        return 1;
+    if (n2 > c2 * (1 + 1e-10))
+        return 0;
+    return cabs(z) < c;
+}
+
 /* sinh(z)/z, accurate near z = 0. */
 static wr_cplx sinhc(wr_cplx z)
 {
-    if (cabs(z) < 0.1) {
+    if (abs_below(z, 0.1)) {
         wr_cplx z2 = z * z;
         return 1.0 + z2 / 6.0 * (1.0 + z2 / 20.0 * (1.0 + z2 / 42.0 * (1.0 + z2 / 72.0)));
     }
@@ -80,7 +96,7 @@ void wr__beam_field_coeffs(const wr_beam *b, double d, wr_cplx a[4])
 {
     wr_cplx ka = b->k1 * d, kb = b->k2 * d;
     double d2 = d * d;
-    if (cabs(ka) < 1.0 && cabs(kb) < 1.0) {
+    if (abs_below(ka, 1.0) && abs_below(kb, 1.0)) {
         /* Series in x = (k1 d)^2, y = (k2 d)^2 with h_m = sum x^j y^(m-j):
          *   a2 = d^2 sum_{n>=1} h_{n-1}/(2n)!,  a3 = d^3 sum_{n>=1} h_{n-1}/(2n+1)!
          *   a0 = 1 - x y sum_{n>=2} h_{n-2}/(2n)!,  a1 = d (1 - x y sum h_{n-2}/(2n+1)!)
