@@ -23,6 +23,8 @@ typedef struct test_row {
     const float *f;
 } test_row;
 void wr__train_dots(const test_row *rows, int R, const double *const *win, int W, int m, double *out);
+void wr__train_dots_once(const test_row *rows, int R, const double *const *win, int W, int m,
+                         double *out);
 
 enum { MAXM = 301 };
 
@@ -56,7 +58,7 @@ static double one_case(int R, int singles, int W, int m)
     for (e = 0; e < 8; e++)
         out[e] = again[e] = 1e-6 * (e + 1); /* the products are added to what is there */
     wr__train_dots(rows, R, win, W, m, out);
-    wr__train_dots(rows, R, win, W, m, again);
+    wr__train_dots_once(rows, R, win, W, m, again); /* prefetches differently, sums the same */
     for (r = 0; r < R; r++)
         for (v = 0; v < W; v++) {
             long double exact = 1e-6L * (r * 4 + v + 1), mag = 0;
@@ -68,7 +70,7 @@ static double one_case(int R, int singles, int W, int m)
             mag = (m + 2) * (DBL_EPSILON / 2) * (mag + 1e-6L * (r * 4 + v + 1));
             worst = fmax(worst, (double)(fabsl(out[r * 4 + v] - exact) / mag));
             if (memcmp(&out[r * 4 + v], &again[r * 4 + v], sizeof(double)))
-                worst = INFINITY; /* not deterministic */
+                worst = INFINITY; /* not deterministic, or the read-once pass sums otherwise */
         }
     for (r = R; r < 2; r++) /* untouched */
         for (v = 0; v < 4; v++)

@@ -12,6 +12,15 @@
 #include <immintrin.h>
 #endif
 
+/* A row's entries read once per history cycle (lags beyond the cycle's
+ * last visit, 70 % of the bytes at 3 001 lags and four visits) are
+ * prefetched this many entries ahead with the non-temporal hint: they pass
+ * through without displacing, in the shared cache, the recent lags that
+ * the cycle's later visits read again.  Measured on the four-wheel bench
+ * (CPU time, best of 5, interleaved): 128 entries 7-9 % faster, 256 2-7 %,
+ * 512 none.  A prefetch changes no arithmetic. */
+#define STREAM_AHEAD 128
+
 /* sum_e row[e] win[e] with eight partial sums (vectorises without FMA or
  * reassociation on any target). */
 static double plain_dot(const train_row *r, const double *w, int m)
@@ -44,10 +53,11 @@ row4(const train_row *r, int single, int e)
 
 /* R rows (single precision: s0, s1) against W windows, U groups of four
  * entries per iteration (R W U independent FMA chains); constant R, W, U,
- * s0, s1 after inlining, so the accumulators live in registers. */
+ * s0, s1 after inlining, so the accumulators live in registers; nta: the
+ * rows are read once (STREAM_AHEAD). */
 __attribute__((target("avx2,fma"), always_inline)) static inline void
 dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *win, int W, int U,
-            int m, double *out)
+            int m, double *out, int nta)
 {
     __m256d acc[2][4][4];
     double lane[4];
@@ -56,7 +66,13 @@ dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *w
         for (v = 0; v < W; v++)
             for (u = 0; u < U; u++)
                 acc[r][v][u] = _mm256_setzero_pd();
-    for (; e + 4 * U <= m; e += 4 * U)
+    for (; e + 4 * U <= m; e += 4 * U) {
+        if (nta)
+            for (r = 0; r < R; r++) {
+                const char *ahead = rows[r].f ? (const char *)(rows[r].f + e + STREAM_AHEAD)
+                                              : (const char *)(rows[r].d + e + STREAM_AHEAD);
+                _mm_prefetch(ahead, _MM_HINT_NTA);
+            }
         for (u = 0; u < U; u++) {
             __m256d a0 = row4(&rows[0], s0, e + 4 * u), a1 = R > 1 ? row4(&rows[1], s1, e + 4 * u) : a0;
             for (v = 0; v < W; v++) {
@@ -66,6 +82,7 @@ dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *w
                     acc[1][v][u] = _mm256_fmadd_pd(a1, x, acc[1][v][u]);
             }
         }
+    }
     for (r = 0; r < R; r++)
         for (v = 0; v < W; v++) {
             int k;
@@ -82,17 +99,17 @@ dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *w
 
 /* The instances: enough chains to hide the FMA latency, few enough for the
  * sixteen registers. */
-#define DOTS_W(R, s0, s1)                                                                          \
-    switch (W) {                                                                                   \
-    case 1: dots_avx2_k(rows, R, s0, s1, win, 1, 4, m, out); break;                                \
-    case 2: dots_avx2_k(rows, R, s0, s1, win, 2, R == 1 ? 4 : 2, m, out); break;                   \
-    case 3: dots_avx2_k(rows, R, s0, s1, win, 3, R == 1 ? 2 : 1, m, out); break;                   \
-    default: dots_avx2_k(rows, R, s0, s1, win, 4, R == 1 ? 2 : 1, m, out); break;                  \
+#define DOTS_W(R, s0, s1)                                                                   \
+    switch (W) {                                                                            \
+    case 1: dots_avx2_k(rows, R, s0, s1, win, 1, 4, m, out, nta); break;                    \
+    case 2: dots_avx2_k(rows, R, s0, s1, win, 2, R == 1 ? 4 : 2, m, out, nta); break;       \
+    case 3: dots_avx2_k(rows, R, s0, s1, win, 3, R == 1 ? 2 : 1, m, out, nta); break;       \
+    default: dots_avx2_k(rows, R, s0, s1, win, 4, R == 1 ? 2 : 1, m, out, nta); break;      \
     }
 
 __attribute__((target("avx2,fma"))) static void dots_avx2(const train_row *rows, int R,
                                                           const double *const *win, int W, int m,
-                                                          double *out)
+                                                          double *out, int nta)
 {
     int s0 = rows[0].f != NULL, s1 = R > 1 && rows[1].f != NULL;
     if (R == 1) {
@@ -112,16 +129,30 @@ __attribute__((target("avx2,fma"))) static void dots_avx2(const train_row *rows,
 #undef DOTS_W
 #endif
 
-void wr__train_dots(const train_row *rows, int R, const double *const *win, int W, int m, double *out)
+static void dots(const train_row *rows, int R, const double *const *win, int W, int m,
+                 double *out, int nta)
 {
     int r, v;
 #ifdef TRAIN_DOTS_AVX2
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-        dots_avx2(rows, R, win, W, m, out);
+        dots_avx2(rows, R, win, W, m, out, nta);
         return;
     }
 #endif
+    (void)nta;
     for (r = 0; r < R; r++)
         for (v = 0; v < W; v++)
             out[r * 4 + v] += plain_dot(&rows[r], win[v], m);
+}
+
+void wr__train_dots(const train_row *rows, int R, const double *const *win, int W, int m,
+                    double *out)
+{
+    dots(rows, R, win, W, m, out, 0);
+}
+
+void wr__train_dots_once(const train_row *rows, int R, const double *const *win, int W, int m,
+                         double *out)
+{
+    dots(rows, R, win, W, m, out, 1);
 }

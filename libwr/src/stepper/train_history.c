@@ -156,7 +156,10 @@ static void batch_sums(wr_train *t, int p, const int *is, int R, int j)
             }
             for (v = 0; v < w; v++)
                 ws[v] = win[v] + from;
-            wr__train_dots(seg, R, ws, w, n[w - 1] - from, out);
+            if (w == t->hist.blk) /* lags > (blk - 1) P: read once per cycle */
+                wr__train_dots_once(seg, R, ws, w, n[w - 1] - from, out);
+            else
+                wr__train_dots(seg, R, ws, w, n[w - 1] - from, out);
             from = n[w - 1];
         }
         for (r = 0; r < R; r++)

@@ -66,6 +66,10 @@ typedef struct train_row {
 /* out[r * 4 + v] += sum_{e < m} row_r[e] win_v[e] for R <= 2 rows and
  * W <= 4 windows of forces, in one pass (train_dots.c). */
 void wr__train_dots(const train_row *rows, int R, const double *const *win, int W, int m, double *out);
+/* The same for entries read once per history cycle: they are fetched
+ * ahead without displacing what the cycle reads again (train_dots.c). */
+void wr__train_dots_once(const train_row *rows, int R, const double *const *win, int W, int m,
+                         double *out);
 
 /* Root of delta + BC delta^{3/2} = A in (0, A], A > 0 (train_contact.c). */
 int wr__hertz_root(double A, double BC, double guess, double *delta);
