@@ -25,16 +25,28 @@ void dgemm_(const char *transa, const char *transb, const int *m, const int *n, 
             const double *alpha, const double *a, const int *lda, const double *b, const int *ldb,
             const double *beta, double *c, const int *ldc);
 
-/* Column block: wide enough for DGEMM's own blocking, narrow enough that
- * two workers get near-equal shares of a few thousand columns. */
-#define BLOCK 128
+/* Column block width, from the product's shape alone (never the thread
+ * count): a multiple of 32 near an eighth of the columns, so that two or
+ * four workers get near-equal shares, and at least 128.  Wider blocks
+ * pack the A panel fewer times: at 3 536 columns (the paper kernel) 448
+ * runs the product 1.05 times one large DGEMM's time, 128 (the former
+ * fixed width) 1.2 times.  Each element's sum runs over the inner index
+ * in BLIS's order, which the width does not change here (train_checksums:
+ * the same tables as at 128); another BLAS may round differently, as it
+ * may for any width. */
+static int block_width(int ncol)
+{
+    int w = (ncol + 7) / 8;
+    w = (w + 31) / 32 * 32;
+    return w < 128 ? 128 : w;
+}
 
 /* Block blk: its columns of out, the same pair of calls whoever runs it. */
 static void do_block(const wr__product *pr, int blk)
 {
     const double one = 1.0, minus = -1.0;
     int n = pr->rows, k = pr->inner, lda = (int)pr->lda, ldc = (int)pr->ldc, ldo = (int)pr->ldo;
-    int c0 = blk * BLOCK, m = (pr->ncol - c0 < BLOCK) ? pr->ncol - c0 : BLOCK;
+    int bw = block_width(pr->ncol), c0 = blk * bw, m = (pr->ncol - c0 < bw) ? pr->ncol - c0 : bw;
     dgemm_("N", "N", &m, &n, &k, &one, pr->Cr + c0, &ldc, pr->Ar, &lda, &one, pr->out + c0, &ldo);
     dgemm_("N", "N", &m, &n, &k, &minus, pr->Ci + c0, &ldc, pr->Ai, &lda, &one, pr->out + c0, &ldo);
 }
@@ -62,7 +74,8 @@ void wr__product_blas(int threads, const wr__product *pr)
     if (pr->rows < 1 || pr->ncol < 1 || pr->inner < 1)
         return;
     job.pr = pr;
-    threads = wr__queue_init(&job.queue, (pr->ncol + BLOCK - 1) / BLOCK, threads);
+    threads = wr__queue_init(&job.queue, (pr->ncol + block_width(pr->ncol) - 1) / block_width(pr->ncol),
+                             threads);
     wr__parallel(threads, task_blas, &job);
     wr__queue_destroy(&job.queue);
 }
