@@ -71,51 +71,56 @@ static void *gemm_run(void *arg)
     return NULL;
 }
 
-/* Seconds for C (m x n) = A (m x k) B (k x n) by the serial BLAS, split in
- * column halves over two threads (libwr's default thread count); best of
- * REPS, wall and (*cpu) process CPU time. */
-static double dgemm_seconds(int m, int k, int n, int threads, double *cpu)
+/* The reference product's operands, made once. */
+typedef struct gemm_data {
+    int m, k, n;
+    double *a, *b, *c;
+} gemm_data;
+
+static int gemm_make(gemm_data *g, int m, int k, int n)
 {
-    double *a = malloc((size_t)m * k * sizeof *a), *b = malloc((size_t)k * n * sizeof *b);
-    double *c = malloc((size_t)m * n * sizeof *c), best = 1e30;
     size_t i;
-    int rep, w;
-    if (!a || !b || !c)
+    g->m = m;
+    g->k = k;
+    g->n = n;
+    g->a = malloc((size_t)m * k * sizeof *g->a);
+    g->b = malloc((size_t)k * n * sizeof *g->b);
+    g->c = malloc((size_t)m * n * sizeof *g->c);
+    if (!g->a || !g->b || !g->c)
         return -1;
     for (i = 0; i < (size_t)m * k; i++)
-        a[i] = sin(0.001 * (double)i);
+        g->a[i] = sin(0.001 * (double)i);
     for (i = 0; i < (size_t)k * n; i++)
-        b[i] = cos(0.001 * (double)i);
-    for (rep = 0; rep < REPS; rep++) {
-        pthread_t th[2];
-        gemm_job job[2];
-        double t0 = bench_now();
-        clock_t c0 = clock();
-        for (w = 0; w < threads; w++) {
-            int n0 = n * w / threads, n1 = n * (w + 1) / threads;
-            job[w].m = m;
-            job[w].n = n1 - n0;
-            job[w].k = k;
-            job[w].a = a;
-            job[w].b = b + (size_t)k * n0;
-            job[w].c = c + (size_t)m * n0;
-            if (w > 0)
-                pthread_create(&th[w], NULL, gemm_run, &job[w]);
-        }
-        gemm_run(&job[0]);
-        for (w = 1; w < threads; w++)
-            pthread_join(th[w], NULL);
-        if (cpu)
-            *cpu = rep ? fmin(*cpu, (double)(clock() - c0) / CLOCKS_PER_SEC)
-                       : (double)(clock() - c0) / CLOCKS_PER_SEC;
-        t0 = bench_now() - t0;
-        if (t0 < best)
-            best = t0;
+        g->b[i] = cos(0.001 * (double)i);
+    return 0;
+}
+
+/* One timing of C (m x n) = A (m x k) B (k x n) by the serial BLAS, split
+ * in column ranges over `threads` threads (libwr's default count is two):
+ * the wall seconds, and *cpu the process CPU seconds. */
+static double dgemm_once(const gemm_data *g, int threads, double *cpu)
+{
+    pthread_t th[2];
+    gemm_job job[2];
+    double t0 = bench_now();
+    clock_t c0 = clock();
+    int w;
+    for (w = 0; w < threads; w++) {
+        int n0 = g->n * w / threads, n1 = g->n * (w + 1) / threads;
+        job[w].m = g->m;
+        job[w].n = n1 - n0;
+        job[w].k = g->k;
+        job[w].a = g->a;
+        job[w].b = g->b + (size_t)g->k * n0;
+        job[w].c = g->c + (size_t)g->m * n0;
+        if (w > 0)
+            pthread_create(&th[w], NULL, gemm_run, &job[w]);
     }
-    free(a);
-    free(b);
-    free(c);
-    return best;
+    gemm_run(&job[0]);
+    for (w = 1; w < threads; w++)
+        pthread_join(th[w], NULL);
+    *cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    return bench_now() - t0;
 }
 #endif
 
@@ -231,8 +236,8 @@ int main(void)
     int P, L, i;
     wr_track_config_paper(&c, WR_PAD_STIFF, 0.544, 1);
     t = wr_track_create(&c, NULL);
-    k1 = build(t, 15000, 1, REPS, &s1, &c1);
-    k2 = build(t, 15000, 2, REPS, &s2, &c2);
+    k1 = build(t, 15000, 1, 1, &s1, &c1);
+    k2 = build(t, 15000, 2, 1, &s2, &c2);
     ref = build(t, 30000, 2, 1, &sr, NULL);
     wr_kernel_size(k2, &P, &L, NULL, NULL);
     wr_kernel_get_config(k2, &used);
@@ -245,25 +250,46 @@ int main(void)
     }
     printf("kernel table %d phases x %d lags (stiff pad, bay 0.544 m, dampers, 60 m/s, 2 mm steps)\n",
            P, L);
-    printf("build time, f_max 15 kHz (best of %d): %.3f s on 1 thread, %.3f s on 2 threads\n", REPS,
-           s1, s2);
 #ifdef WR_HAVE_BLAS
     {
         /* the build's product: P rows x (frequencies x 2 waves x re/im)
          * inner terms x P (nmax + 1) source columns */
         int nf = (int)ceil(used.grid.f_max * used.grid.period), nmax = (P - 1 + L - 1) / P;
-        int inner = 4 * nf, ncol = P * (nmax + 1);
-        double gc1 = 0, gc2 = 0, g1 = dgemm_seconds(P, inner, ncol, 1, &gc1);
-        double g2 = dgemm_seconds(P, inner, ncol, 2, &gc2);
+        int inner = 4 * nf, ncol = P * (nmax + 1), rep;
+        double g1 = 1e30, g2 = 1e30, gc1 = 1e30, gc2 = 1e30;
+        gemm_data g;
         /* What is compared: all of wr_kernel_create (Bloch waves, factor
          * assembly, the product, lag corrections, the table) against one
          * DGEMM call of the product's m, k, n (its flops: the floor).  The
-         * build does its product in chunks of 128 frequencies and fixed
-         * column blocks (the order that keeps the tables bit-identical on
-         * any thread count), which BLIS runs ~1.1-1.3 times slower than the
-         * one large call: that share of the ratio is the price of
-         * determinism, not of the other stages.  CPU time first: on a
+         * build does its product in chunks of 128 frequencies and column
+         * blocks fixed by the shape (the order that keeps the tables
+         * bit-identical on any thread count), which BLIS runs ~1.05 times
+         * slower than the one large call: that share of the ratio is the
+         * price of determinism, not of the other stages.  Builds and
+         * DGEMMs alternate, REPS rounds, the best of each (a disturbed
+         * DGEMM alone would flatter the ratio); CPU time first: on a
          * shared machine the wall time also counts other jobs. */
+        if (gemm_make(&g, P, inner, ncol) == 0)
+            for (rep = 0; rep < REPS; rep++) {
+                double ws, wc;
+                wr_kernel_destroy(k1);
+                wr_kernel_destroy(k2);
+                k1 = build(t, 15000, 1, 1, &ws, &wc);
+                s1 = fmin(s1, ws);
+                c1 = fmin(c1, wc);
+                g1 = fmin(g1, dgemm_once(&g, 1, &wc));
+                gc1 = fmin(gc1, wc);
+                k2 = build(t, 15000, 2, 1, &ws, &wc);
+                s2 = fmin(s2, ws);
+                c2 = fmin(c2, wc);
+                g2 = fmin(g2, dgemm_once(&g, 2, &wc));
+                gc2 = fmin(gc2, wc);
+            }
+        free(g.a);
+        free(g.b);
+        free(g.c);
+        printf("build time, f_max 15 kHz (best of %d, alternating with the DGEMMs): %.3f s on 1 "
+               "thread, %.3f s on 2 threads\n", REPS, s1, s2);
         printf("same-size DGEMM (%d x %d x %d, serial BLAS (BLIS) per thread, best of %d): %.3f s "
                "on 1 thread, %.3f s on 2\n", P, inner, ncol, REPS, g1, g2);
         printf("kernel build / DGEMM in CPU time: %.2f on 1 thread (build %.3f s, DGEMM %.3f s), "
@@ -273,6 +299,7 @@ int main(void)
                "cores)\n", s1 / g1, s2 / g2);
     }
 #else
+    printf("build time, f_max 15 kHz: %.3f s on 1 thread, %.3f s on 2 threads\n", s1, s2);
     printf("kernel build / DGEMM: not measured (built without BLAS)\n");
 #endif
     printf("identical tables on 1 and 2 threads: %s\n",
