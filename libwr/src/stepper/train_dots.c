@@ -17,7 +17,7 @@
  * prefetched this many entries ahead with the non-temporal hint: they pass
  * through without displacing, in the shared cache, the recent lags that
  * the cycle's later visits read again.  Measured on the four-wheel bench
- * (CPU time, best of 5, interleaved): 128 entries 7-9 % faster, 256 2-7 %,
+ * (CPU time, best of 5, interleaved): 128 entries 6-8 % faster, 256 2-7 %,
  * 512 none.  A prefetch changes no arithmetic. */
 #define STREAM_AHEAD 128
 
