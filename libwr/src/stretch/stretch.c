@@ -200,7 +200,7 @@ void wr_stretch_destroy(wr_stretch *s)
     wr__csc_free(&s->M);
     wr__csc_free(&s->K);
     wr__csc_free(&s->Keff);
-    wr__csc_free(&s->MK);
+    wr__rows_free(&s->MK);
     for (g = 0; g < ST_MAX_RAILS; g++)
         wr__csc_free(&s->Kg[g]);
     for (j = 0; j < WR_STRETCH_MAX_WHEELS; j++)
@@ -213,6 +213,9 @@ void wr_stretch_destroy(wr_stretch *s)
     free(s->spr);
     free(s->br);
     free(s->bf);
+    free(s->br_e);
+    free(s->br_g);
+    free(s->sf);
     free(s->rb);
     free(s->rf);
     free(s->rsum);

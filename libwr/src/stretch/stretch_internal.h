@@ -12,6 +12,7 @@
 
 #define ST_GROUND (-1)
 #define ST_MAX_RAILS 3 /* the stretch's rail and the two end tracks' */
+#define ST_RB_BLOCK 8  /* dofs per block of the rail branches' states */
 
 /* A point attachment placed on the modelled rail. */
 typedef struct st_att {
@@ -87,19 +88,26 @@ struct wr_stretch {
     size_t n_br;            /* scalar branches */
     st_branch *br;
     double *bf;             /* [n_br] their forces */
+    double *br_e, *br_g;    /* [n_br] their e and g, contiguous (the step's loops) */
+    double *sf;             /* [n_spr] the next predictor's force of each spring:
+                               2 c (v_a - v_b) + sum_j (1 - e_j) f_j */
     int n_rb;               /* rail branches */
     st_branch *rb;
     double *rf;             /* their displacement-like states q_j (branch force
                                = (k_j / E) K_rail q_j), group by group, only
-                               on the group's rail dofs:
-                               rf[rf_off[g] + j (rg_hi[g] - rg_lo[g]) + d - rg_lo[g]] */
+                               on the group's rail dofs, in blocks of
+                               ST_RB_BLOCK dofs holding every branch (one
+                               stream through memory per step): dof
+                               d = rg_lo[g] + ST_RB_BLOCK b + k at
+                               rf[rf_off[g] + ST_RB_BLOCK (b nb + j) + k]; a
+                               last partial block is padded with zeros */
     int rg_lo[ST_MAX_RAILS], rg_hi[ST_MAX_RAILS]; /* rail dofs of a group: [lo, hi) */
     int rb_first[ST_MAX_RAILS], rb_n[ST_MAX_RAILS]; /* its branches in rb */
     size_t rf_off[ST_MAX_RAILS];
     double *rsum;           /* [ST_MAX_RAILS + 1][n]: sum_j (k_j/E)(1 - e_j) q_j
                                per rail group, the next step's history term,
                                then the vector M multiplies in the predictor */
-    wr__csc MK;             /* rows of Kg[0..2] and M side by side: the
+    wr__rows MK;            /* rows of Kg[0..2] and M side by side: the
                                predictor's M y + sum_g Kg[g] rsum_g in one pass */
     size_t n_damp;          /* buffer dashpots to ground */
     int *damp_dof;

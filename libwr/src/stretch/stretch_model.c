@@ -214,7 +214,8 @@ static int rail_laws(wr_stretch *s, builder *b, wr_error *err)
         s->rb_first[g] = b->n_rb;
         s->rb_n[g] = nb;
         s->rf_off[g] = nrf;
-        nrf += (size_t)nb * (size_t)(s->rg_hi[g] - s->rg_lo[g]);
+        nrf += (size_t)nb * (size_t)((s->rg_hi[g] - s->rg_lo[g] + ST_RB_BLOCK - 1) /
+                                     ST_RB_BLOCK * ST_RB_BLOCK);
         for (j = 0; j < nb; j++) {
             st_branch *br = &s->rb[b->n_rb++];
             branch_of(s, r->law.k_branch[j] / r->E, r->law.tau_branch[j], br);
@@ -277,7 +278,7 @@ static int allocate(wr_stretch *s, builder *b, wr_error *err)
     s->br = calloc(nbr + 1, sizeof *s->br);
     s->bf = calloc(nbr + 1, sizeof *s->bf);
     s->rb = calloc((size_t)nrb + 1, sizeof *s->rb);
-    s->rf = calloc((size_t)nrb * 2 * s->n_nodes + 1, sizeof *s->rf);
+    s->rf = calloc((size_t)nrb * (2 * s->n_nodes + ST_RB_BLOCK) + 1, sizeof *s->rf);
     s->rsum = calloc((ST_MAX_RAILS + 1) * (size_t)s->n, sizeof *s->rsum);
     s->damp_dof = malloc(2 * s->n_nodes * sizeof *s->damp_dof);
     s->damp_c = malloc(2 * s->n_nodes * sizeof *s->damp_c);
@@ -343,7 +344,7 @@ static int matrices(wr_stretch *s, builder *b)
         for (g = 0; g < ST_MAX_RAILS; g++)
             side[g] = s->rail_has_branches[g] ? &s->Kg[g] : NULL;
         side[ST_MAX_RAILS] = &s->M;
-        if ((st = wr__csc_side_by_side(s->n, ST_MAX_RAILS + 1, side, &s->MK)))
+        if ((st = wr__rows_side_by_side(s->n, ST_MAX_RAILS + 1, side, &s->MK)))
             return st;
     }
     eff = &b->M;

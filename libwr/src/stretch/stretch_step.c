@@ -6,6 +6,7 @@
  * the load-free predictor solved once, the wheels' compliance from cached
  * columns of Keff^-1 at their elements' dofs, the Hertz equations of the
  * step, then the Maxwell branches, velocities and accelerations. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -219,15 +220,12 @@ static int contact(wr_stretch *s, const double *A, double B[][WR_STRETCH_MAX_WHE
 /* The right-hand side of the load-free predictor into s->rhs. */
 static void predictor_rhs(wr_stretch *s, size_t nf, const double *xf, const double *F)
 {
-    size_t i, n = (size_t)s->n, d;
-    double dt = s->cfg.dt, *y = s->rsum + ST_MAX_RAILS * n, *rhs = s->rhs;
+    size_t i;
+    double *rhs = s->rhs;
     int j;
-    for (d = 0; d < n; d++)
-        y[d] = 4.0 / dt * s->v[d] + 2.0 * s->a[d];
-    /* M y and the rail branches' history sum_g Kg[g] rsum_g together */
-    wr__rows_mul(&s->MK, s->rsum, rhs);
-    for (d = 0; d < n; d++)
-        rhs[d] -= s->p0[d];
+    /* M y and the rail branches' history sum_g Kg[g] rsum_g together (y
+     * and the history from the last commit) */
+    wr__rows_mul(&s->MK, s->rsum, s->p0, rhs);
     for (i = 0; i < nf; i++) {
         double N[4];
         size_t e = wr__stretch_shape(s, xf[i], 0, N);
@@ -235,12 +233,9 @@ static void predictor_rhs(wr_stretch *s, size_t nf, const double *xf, const doub
     }
     for (i = 0; i < s->n_spr; i++) {
         const st_spring *sp = &s->spr[i];
-        double f = 2.0 * sp->c * (s->v[sp->a] - (sp->b == ST_GROUND ? 0.0 : s->v[sp->b]));
-        for (j = 0; j < sp->nb; j++)
-            f += (1.0 - s->br[sp->b0 + j].e) * s->bf[sp->b0 + j];
-        rhs[sp->a] += f;
+        rhs[sp->a] += s->sf[i];
         if (sp->b != ST_GROUND)
-            rhs[sp->b] -= f;
+            rhs[sp->b] -= s->sf[i];
     }
     for (i = 0; i < s->n_damp; i++)
         rhs[s->damp_dof[i]] += 2.0 * s->damp_c[i] * s->v[s->damp_dof[i]];
@@ -274,65 +269,134 @@ static int check_inputs(const wr_stretch *s, const double *r, size_t nf, const d
     return WR_OK;
 }
 
-/* The rail's Maxwell branches: q_j = e_j q_j + (tau_j/dt)(1 - e_j) du on
- * each group's own rail dofs, and their history sum per group (in the
- * branches' order).  Blocks of RB_BLOCK dofs, all branches per block: the
- * sums stay in registers and the innermost loop runs over independent
- * dofs (it vectorises; a loop over the branches of one dof would be a
- * chain of dependent additions). */
-#define RB_BLOCK 8
+/* One block of ST_RB_BLOCK rail dofs (du zero-padded past the group's
+ * end): every branch's state q_j = e_j q_j + (tau_j/dt)(1 - e_j) du, and
+ * their history sum in the branches' order.  The fixed block keeps the
+ * sums in registers; the innermost loop runs over independent dofs (it
+ * vectorises) and the states are read in one stream. */
+static void rail_block(const st_branch *restrict b, int nb, const double *restrict du,
+                       double *restrict q, double *restrict sum)
+{
+    double acc[ST_RB_BLOCK] = {0}, dd[ST_RB_BLOCK];
+    int j, k;
+    for (k = 0; k < ST_RB_BLOCK; k++)
+        dd[k] = du[k];
+    for (j = 0; j < nb; j++, q += ST_RB_BLOCK) {
+        const double e = b[j].e, gam = b[j].gam, hist = b[j].hist;
+        for (k = 0; k < ST_RB_BLOCK; k++) {
+            double qd = e * q[k] + gam * dd[k];
+            q[k] = qd;
+            acc[k] += hist * qd;
+        }
+    }
+    for (k = 0; k < ST_RB_BLOCK; k++)
+        sum[k] = acc[k];
+}
+
+/* The rail's Maxwell branches on each group's own rail dofs, and their
+ * history sum per group (the next predictor's). */
 static void rail_branches(wr_stretch *s)
 {
     size_t n = (size_t)s->n;
-    const double *du = s->du;
-    int g, j, d0, k;
+    int g, d0, k;
     for (g = 0; g < ST_MAX_RAILS; g++) {
         const st_branch *b = s->rb + s->rb_first[g];
         const int nb = s->rb_n[g], lo = s->rg_lo[g], len = s->rg_hi[g] - s->rg_lo[g];
-        double *q0 = s->rf + s->rf_off[g], *acc = s->rsum + (size_t)g * n + lo;
+        double *q = s->rf + s->rf_off[g], *acc = s->rsum + (size_t)g * n + lo;
+        const double *du = s->du + lo;
         if (!s->rail_has_branches[g])
             continue;
-        for (d0 = 0; d0 < len; d0 += RB_BLOCK) {
-            double sum[RB_BLOCK] = {0};
-            const double *dud = du + lo + d0;
-            int m = len - d0 < RB_BLOCK ? len - d0 : RB_BLOCK;
-            for (j = 0; j < nb; j++) {
-                double *q = q0 + (size_t)j * (size_t)len + d0;
-                const double e = b[j].e, gam = b[j].gam, hist = b[j].hist;
-                for (k = 0; k < m; k++) {
-                    double qd = e * q[k] + gam * dud[k];
-                    q[k] = qd;
-                    sum[k] += hist * qd;
-                }
-            }
-            for (k = 0; k < m; k++)
+        for (d0 = 0; d0 + ST_RB_BLOCK <= len; d0 += ST_RB_BLOCK, q += nb * ST_RB_BLOCK)
+            rail_block(b, nb, du + d0, q, acc + d0);
+        if (d0 < len) { /* the padded last block */
+            double dd[ST_RB_BLOCK] = {0}, sum[ST_RB_BLOCK];
+            for (k = 0; k < len - d0; k++)
+                dd[k] = du[d0 + k];
+            rail_block(b, nb, dd, q, sum);
+            for (k = 0; k < len - d0; k++)
                 acc[d0 + k] = sum[k];
         }
+    }
+}
+
+/* du += Q sum_k N_k col_k over a wheel's four columns in one pass (the
+ * additions in the order k = 0 .. 3, as four passes would make them). */
+static void add_columns(double *restrict du, size_t n, const double *restrict cols, double Q,
+                        const double N[4])
+{
+    const double *c0 = cols, *c1 = cols + n, *c2 = cols + 2 * n, *c3 = cols + 3 * n;
+    const double f0 = Q * N[0], f1 = Q * N[1], f2 = Q * N[2], f3 = Q * N[3];
+    size_t d;
+    for (d = 0; d < n; d++)
+        du[d] = (((du[d] + f0 * c0[d]) + f1 * c1[d]) + f2 * c2[d]) + f3 * c3[d];
+}
+
+/* 1 if every x[d] is finite (a flag over the dofs: the loop vectorises). */
+static int all_finite(const double *x, size_t n)
+{
+    size_t d;
+    int bad = 0;
+    for (d = 0; d < n; d++)
+        bad |= !(fabs(x[d]) <= DBL_MAX);
+    return !bad;
+}
+
+/* Velocities, accelerations, displacements, and the vector
+ * y = 4/dt v + 2 a the next predictor multiplies by M, in one pass. */
+static void newmark(wr_stretch *s)
+{
+    const size_t n = (size_t)s->n;
+    const double dt = s->cfg.dt, c_a = 4.0 / (dt * dt), c_av = 4.0 / dt, c_v = 2.0 / dt;
+    const double *restrict du = s->du;
+    double *restrict u = s->u, *restrict v = s->v, *restrict a = s->a;
+    double *restrict y = s->rsum + ST_MAX_RAILS * n;
+    size_t d;
+    for (d = 0; d < n; d++) {
+        double a1 = c_a * du[d] - c_av * v[d] - a[d], v1 = c_v * du[d] - v[d];
+        v[d] = v1;
+        a[d] = a1;
+        u[d] += du[d];
+        y[d] = c_av * v1 + 2.0 * a1;
+    }
+}
+
+/* A spring's force in the next predictor: its dashpot's 2 c dv and its
+ * branches' (1 - e) f. */
+static double spring_history(const wr_stretch *s, const st_spring *sp)
+{
+    double f = 2.0 * sp->c * (s->v[sp->a] - (sp->b == ST_GROUND ? 0.0 : s->v[sp->b]));
+    int j;
+    for (j = sp->b0; j < sp->b0 + sp->nb; j++)
+        f += (1.0 - s->br_e[j]) * s->bf[j];
+    return f;
+}
+
+/* The springs' Maxwell branches over the step (du), then each spring's
+ * force in the next predictor (after the velocities' update). */
+static void springs(wr_stretch *s)
+{
+    const double *restrict be = s->br_e, *restrict bg = s->br_g, *restrict du = s->du;
+    double *restrict bf = s->bf;
+    size_t i;
+    int j;
+    for (i = 0; i < s->n_spr; i++) {
+        const st_spring *sp = &s->spr[i];
+        double rel = du[sp->a] - (sp->b == ST_GROUND ? 0.0 : du[sp->b]);
+        for (j = sp->b0; j < sp->b0 + sp->nb; j++)
+            bf[j] = be[j] * bf[j] + bg[j] * rel;
+        s->sf[i] = spring_history(s, sp);
     }
 }
 
 /* Branches, velocities, accelerations, displacements, loads, wheels. */
 static void commit(wr_stretch *s, const double *Q, const double *delta, const double *zhat)
 {
-    size_t i, n = (size_t)s->n, d;
-    double dt = s->cfg.dt, *du = s->du;
+    double dt = s->cfg.dt;
     int j;
-    for (i = 0; i < s->n_spr; i++) {
-        const st_spring *sp = &s->spr[i];
-        double rel = du[sp->a] - (sp->b == ST_GROUND ? 0.0 : du[sp->b]);
-        for (j = 0; j < sp->nb; j++) {
-            const st_branch *b = &s->br[sp->b0 + j];
-            s->bf[sp->b0 + j] = b->e * s->bf[sp->b0 + j] + b->g * rel;
-        }
-    }
+    newmark(s);
+    springs(s);
     if (s->n_rb)
         rail_branches(s);
-    for (d = 0; d < n; d++) {
-        double a1 = 4.0 / (dt * dt) * du[d] - 4.0 / dt * s->v[d] - s->a[d];
-        s->v[d] = 2.0 / dt * du[d] - s->v[d];
-        s->a[d] = a1;
-        s->u[d] += du[d];
-    }
     for (j = 0; j < s->nw; j++) {
         st_wheel *w = &s->w[j];
         double a1 = (w->p.load - Q[j]) / w->p.mass;
@@ -375,7 +439,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     double A[WR_STRETCH_MAX_WHEELS], B[WR_STRETCH_MAX_WHEELS][WR_STRETCH_MAX_WHEELS];
     double Q[WR_STRETCH_MAX_WHEELS], delta[WR_STRETCH_MAX_WHEELS], zhat[WR_STRETCH_MAX_WHEELS];
     size_t n, d, i;
-    int st, j, k, flags = WR_OK;
+    int st, j, flags = WR_OK;
     double work = 0, *tmp;
     if (!s)
         return WR_EINVAL;
@@ -402,12 +466,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
         return wr__msg(s->errmsg, WR_EINTERNAL, "the vehicle's state is not finite at step %zu",
                        s->steps + 1);
     for (j = 0; j < s->nw; j++)
-        for (k = 0; k < 4; k++) {
-            const double *c = s->w[j].cols + (size_t)k * n;
-            double f = Q[j] * s->w[j].N[k];
-            for (d = 0; d < n; d++)
-                s->du[d] += f * c[d];
-        }
+        add_columns(s->du, n, s->w[j].cols, Q[j], s->w[j].N);
     memset(s->p1, 0, n * sizeof *s->p1);
     for (i = 0; i < nf; i++) {
         double N[4];
@@ -416,11 +475,12 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     for (j = 0; j < s->nw; j++)
         load_w(s->p1, s->w[j].n0, s->w[j].N, Q[j]);
     wr__stretch_gap_load(s, s->p1);
-    for (d = 0; d < n; d++) {
-        if (!wr__finite(s->du[d]))
-            return wr__msg(s->errmsg, WR_EINTERNAL, "non-finite state at step %zu",
-                           s->steps + 1);
-        work += 0.5 * (s->p0[d] + s->p1[d]) * s->du[d];
+    if (!all_finite(s->du, n))
+        return wr__msg(s->errmsg, WR_EINTERNAL, "non-finite state at step %zu", s->steps + 1);
+    for (d = 0; d < n; d++) { /* the loads are zero on all but a few dofs */
+        double p = s->p0[d] + s->p1[d];
+        if (p != 0)
+            work += 0.5 * p * s->du[d];
     }
     commit(s, Q, delta, zhat);
     wr__stretch_gap_commit(s);
@@ -472,6 +532,27 @@ int wr_stretch_run(wr_stretch *s, size_t n, const double *r, double *force, doub
     return flags;
 }
 
+/* The predictor's inputs that commit keeps from one step to the next:
+ * the springs' branch parameters side by side, their forces, y. */
+static int step_inputs(wr_stretch *s)
+{
+    size_t i, n = (size_t)s->n;
+    s->br_e = malloc((s->n_br + 1) * sizeof *s->br_e);
+    s->br_g = malloc((s->n_br + 1) * sizeof *s->br_g);
+    s->sf = malloc((s->n_spr + 1) * sizeof *s->sf);
+    if (!s->br_e || !s->br_g || !s->sf)
+        return -1;
+    for (i = 0; i < s->n_br; i++) {
+        s->br_e[i] = s->br[i].e;
+        s->br_g[i] = s->br[i].g;
+    }
+    for (i = 0; i < s->n_spr; i++)
+        s->sf[i] = spring_history(s, &s->spr[i]);
+    for (i = 0; i < n; i++)
+        s->rsum[ST_MAX_RAILS * n + i] = 4.0 / s->cfg.dt * s->v[i] + 2.0 * s->a[i];
+    return 0;
+}
+
 int wr__stretch_start(wr_stretch *s, wr_error *err)
 {
     int j, loaded = 0;
@@ -514,6 +595,9 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
     }
     if (s->n_gap && (j = wr__stretch_gap_start(s, loaded, err)) != WR_OK)
         return j;
+    if (step_inputs(s))
+        return wr__err(err, WR_ENOMEM, "out of memory for the step's %zu branch forces",
+                       s->n_br);
     wr__stretch_envelope_update(s);
     return WR_OK;
 }
