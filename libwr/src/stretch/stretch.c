@@ -216,6 +216,7 @@ void wr_stretch_destroy(wr_stretch *s)
     free(s->br_e);
     free(s->br_g);
     free(s->sf);
+    free(s->col_nz);
     free(s->rb);
     free(s->rf);
     free(s->rsum);

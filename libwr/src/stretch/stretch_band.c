@@ -138,8 +138,8 @@ void wr__band_destroy(wr__band *b)
 }
 
 /* One solve, any width: each row reads back what the rows just before it
- * stored. */
-static void solve_any(const wr__band *b, double *r)
+ * stored.  From in to out (the same vector or not). */
+static void solve_any(const wr__band *b, const double *in, double *out)
 {
     const int n = b->n, w = b->w;
     const double *L = b->L, *U = b->U, *dinv = b->dinv;
@@ -147,7 +147,7 @@ static void solve_any(const wr__band *b, double *r)
     int i, m;
     for (i = 0; i < n; i++) { /* L y = P b */
         const double *Li = L + (size_t)i * (size_t)(w + 1) + w - i;
-        double sum = r[b->perm[i]] * dinv[i];
+        double sum = in[b->perm[i]] * dinv[i];
         for (m = i - w > 0 ? i - w : 0; m < i; m++)
             sum -= Li[m] * t[m];
         t[i] = sum;
@@ -160,7 +160,7 @@ static void solve_any(const wr__band *b, double *r)
         t[i] = sum;
     }
     for (i = 0; i < n; i++)
-        r[b->perm[i]] = t[i];
+        out[b->perm[i]] = t[i];
 }
 
 /* The same for the half bandwidth 4 of a rail with sleepers, the last four
@@ -168,7 +168,7 @@ static void solve_any(const wr__band *b, double *r)
  * stored waits for the stores, which made the general loop about three
  * times slower).  Entries of L and U outside the matrix are zero, so the
  * first rows need no bound. */
-static void solve_4(const wr__band *b, double *r)
+static void solve_4(const wr__band *b, const double *in, double *out)
 {
     const int n = b->n;
     const double *L = b->L, *U = b->U, *dinv = b->dinv;
@@ -177,7 +177,7 @@ static void solve_4(const wr__band *b, double *r)
     int i;
     for (i = 0; i < n; i++) { /* y_k = y[i - k] */
         const double *Li = L + (size_t)i * 5;
-        double sum = r[perm[i]] * dinv[i] - Li[0] * y4 - Li[1] * y3 - Li[2] * y2 - Li[3] * y1;
+        double sum = in[perm[i]] * dinv[i] - Li[0] * y4 - Li[1] * y3 - Li[2] * y2 - Li[3] * y1;
         y4 = y3;
         y3 = y2;
         y2 = y1;
@@ -192,7 +192,7 @@ static void solve_4(const wr__band *b, double *r)
         y3 = y2;
         y2 = y1;
         y1 = sum;
-        r[perm[i]] = sum;
+        out[perm[i]] = sum;
     }
 }
 
@@ -202,10 +202,18 @@ void wr__band_solve(wr__band *b, int nb, double *rhs)
     for (j = 0; j < nb; j++) {
         double *r = rhs + (size_t)j * (size_t)b->n;
         if (b->w == 4)
-            solve_4(b, r);
+            solve_4(b, r, r);
         else
-            solve_any(b, r);
+            solve_any(b, r, r);
     }
+}
+
+void wr__band_solve_to(wr__band *b, const double *rhs, double *x)
+{
+    if (b->w == 4)
+        solve_4(b, rhs, x);
+    else
+        solve_any(b, rhs, x);
 }
 
 int wr__band_width(const wr__band *b) { return b->w; }

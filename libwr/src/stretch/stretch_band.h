@@ -20,6 +20,8 @@ wr__band *wr__band_create(int n, const int *p, const int *i, const double *x, in
 void wr__band_destroy(wr__band *b);
 /* Solve in place for nb right-hand sides of length n. */
 void wr__band_solve(wr__band *b, int nb, double *rhs);
+/* Solve for one right-hand side rhs into x (x may be rhs). */
+void wr__band_solve_to(wr__band *b, const double *rhs, double *x);
 /* Half bandwidth and stored entries of the factor. */
 int wr__band_width(const wr__band *b);
 size_t wr__band_nnz(const wr__band *b);

@@ -7,12 +7,14 @@
 #ifndef WR_STRETCH_INTERNAL_H
 #define WR_STRETCH_INTERNAL_H
 
+#include "stretch/stretch_rows.h"
 #include "stretch/stretch_sparse.h"
 #include "wr_stretch.h"
 
 #define ST_GROUND (-1)
 #define ST_MAX_RAILS 3 /* the stretch's rail and the two end tracks' */
 #define ST_RB_BLOCK 8  /* dofs per block of the rail branches' states */
+#define ST_COL_BLOCK 64 /* dofs per block of the wheels' columns' zero map */
 
 /* A point attachment placed on the modelled rail. */
 typedef struct st_att {
@@ -91,6 +93,11 @@ struct wr_stretch {
     double *br_e, *br_g;    /* [n_br] their e and g, contiguous (the step's loops) */
     double *sf;             /* [n_spr] the next predictor's force of each spring:
                                2 c (v_a - v_b) + sum_j (1 - e_j) f_j */
+    unsigned char *col_nz;  /* [nw][n_col_blocks]: 1 where a block of
+                               ST_COL_BLOCK dofs of a wheel's four columns
+                               holds a nonzero (far from the wheel they
+                               underflow to zero) */
+    size_t n_col_blocks;
     int n_rb;               /* rail branches */
     st_branch *rb;
     double *rf;             /* their displacement-like states q_j (branch force

@@ -137,143 +137,6 @@ void wr__csc_mul(const wr__csc *a, const double *x, double *y, int add)
     }
 }
 
-/* The rows of the side-by-side matrix in compressed rows (p, i, x). */
-static int side_rows(int n, int nm, const wr__csc *const *m, int **pp, int **pi, double **px)
-{
-    size_t nnz = 0, q = 0;
-    int r, k, j, *p, *ix;
-    double *x;
-    for (k = 0; k < nm; k++)
-        if (m[k])
-            nnz += (size_t)m[k]->p[n];
-    *pp = p = malloc((size_t)(n + 1) * sizeof *p);
-    *pi = ix = malloc((nnz ? nnz : 1) * sizeof *ix);
-    *px = x = malloc((nnz ? nnz : 1) * sizeof *x);
-    if (!p || !ix || !x)
-        return WR_ENOMEM;
-    for (r = 0; r < n; r++) {
-        p[r] = (int)q;
-        for (k = 0; k < nm; k++) /* symmetric: row r is column r */
-            for (j = m[k] ? m[k]->p[r] : 0; m[k] && j < m[k]->p[r + 1]; j++) {
-                ix[q] = k * n + m[k]->i[j];
-                x[q++] = m[k]->x[j];
-            }
-    }
-    p[n] = (int)q;
-    return WR_OK;
-}
-
-static int same_columns(const int *p, const int *ix, int r)
-{
-    int len = p[r + 1] - p[r], k;
-    if (len == 0 || p[r + 2] - p[r + 1] != len)
-        return 0;
-    for (k = 0; k < len; k++)
-        if (ix[p[r] + k] != ix[p[r + 1] + k])
-            return 0;
-    return 1;
-}
-
-int wr__rows_side_by_side(int n, int nm, const wr__csc *const *m, wr__rows *out)
-{
-    int *p = NULL, *ix = NULL, r, u = 0, q = 0, k, st;
-    double *x = NULL;
-    memset(out, 0, sizeof *out);
-    if ((st = side_rows(n, nm, m, &p, &ix, &x)) == WR_OK) {
-        out->n = n;
-        out->row = malloc((size_t)(n + 1) * sizeof *out->row);
-        out->p = malloc((size_t)(n + 1) * sizeof *out->p);
-        out->c = malloc((size_t)(n + 1) * sizeof *out->c);
-        out->i = malloc((size_t)(p[n] ? p[n] : 1) * sizeof *out->i);
-        out->x = malloc((size_t)(p[n] ? p[n] : 1) * sizeof *out->x);
-        st = out->row && out->p && out->c && out->i && out->x ? WR_OK : WR_ENOMEM;
-    }
-    for (r = 0; st == WR_OK && r < n; u++) {
-        int two = r + 1 < n && same_columns(p, ix, r), len = p[r + 1] - p[r];
-        out->row[u] = r;
-        out->p[u] = q;
-        out->c[u] = p[r];
-        for (k = 0; k < len; k++) {
-            out->i[q + k] = ix[p[r] + k];
-            if (two) { /* interleaved: row r, row r + 1 */
-                out->x[p[r] + 2 * k] = x[p[r] + k];
-                out->x[p[r] + 2 * k + 1] = x[p[r + 1] + k];
-            } else
-                out->x[p[r] + k] = x[p[r] + k];
-        }
-        q += len;
-        r += two ? 2 : 1;
-    }
-    if (st == WR_OK) {
-        out->n_units = u;
-        out->p[u] = q;
-        out->c[u] = p[n];
-    }
-    free(p);
-    free(ix);
-    free(x);
-    return st;
-}
-
-void wr__rows_free(wr__rows *a)
-{
-    free(a->row);
-    free(a->p);
-    free(a->c);
-    free(a->i);
-    free(a->x);
-    memset(a, 0, sizeof *a);
-}
-
-/* Rows r and r + 1 over their shared columns ci[0 .. len-1], coefficients
- * cx interleaved; the sums as a single row's (wr__rows_mul). */
-static void pair_mul(const int *ci, const double *cx, int len, const double *x, double *y0,
-                     double *y1)
-{
-    double s0a = 0, s0b = 0, s1a = 0, s1b = 0;
-    int k;
-    for (k = 0; k + 1 < len; k += 2) {
-        double x0 = x[ci[k]], x1 = x[ci[k + 1]];
-        s0a += cx[2 * k] * x0;
-        s0b += cx[2 * k + 1] * x0;
-        s1a += cx[2 * k + 2] * x1;
-        s1b += cx[2 * k + 3] * x1;
-    }
-    if (k < len) {
-        s0a += cx[2 * k] * x[ci[k]];
-        s0b += cx[2 * k + 1] * x[ci[k]];
-    }
-    *y0 = s0a + s1a;
-    *y1 = s0b + s1b;
-}
-
-void wr__rows_mul(const wr__rows *a, const double *x, const double *z, double *y)
-{
-    int u, k;
-    for (u = 0; u < a->n_units; u++) {
-        const int *ci = a->i + a->p[u], len = a->p[u + 1] - a->p[u], r = a->row[u];
-        const double *cx = a->x + a->c[u];
-        if (a->c[u + 1] - a->c[u] == 2 * len && len > 0) {
-            pair_mul(ci, cx, len, x, &y[r], &y[r + 1]);
-            if (z) {
-                y[r] -= z[r];
-                y[r + 1] -= z[r + 1];
-            }
-            continue;
-        }
-        { /* two sums: half the chain of additions */
-            double s0 = 0, s1 = 0;
-            for (k = 0; k + 1 < len; k += 2) {
-                s0 += cx[k] * x[ci[k]];
-                s1 += cx[k + 1] * x[ci[k + 1]];
-            }
-            if (k < len)
-                s0 += cx[k] * x[ci[k]];
-            y[r] = z ? (s0 + s1) - z[r] : s0 + s1;
-        }
-    }
-}
-
 struct wr__klu {
     const wr__csc *a;
     wr__band *band; /* the solves when the reordered matrix is a narrow band */
@@ -336,6 +199,17 @@ int wr__klu_solve(wr__klu *k, int nb, double *b)
         return 0;
     }
     return klu_solve(k->sym, k->num, k->a->n, nb, b, &k->common) ? 0 : -1;
+}
+
+int wr__klu_solve_to(wr__klu *k, const double *b, double *x)
+{
+    if (k->band) {
+        wr__band_solve_to(k->band, b, x);
+        return 0;
+    }
+    if (x != b)
+        memcpy(x, b, (size_t)k->a->n * sizeof *x);
+    return wr__klu_solve(k, 1, x);
 }
 
 size_t wr__klu_nnz(const wr__klu *k)

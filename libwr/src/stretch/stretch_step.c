@@ -85,6 +85,22 @@ static double at_w(const double *u, size_t n0, const double N[4])
     return N[0] * u[2 * n0] + N[1] * u[2 * n0 + 2] + N[2] * u[2 * n0 + 4] + N[3] * u[2 * n0 + 6];
 }
 
+/* Which blocks of wheel w's four columns hold a nonzero. */
+static void column_blocks(wr_stretch *s, const st_wheel *w)
+{
+    size_t n = (size_t)s->n, b, d, nb = s->n_col_blocks;
+    unsigned char *nz = s->col_nz + (size_t)(w - s->w) * nb;
+    int k;
+    for (b = 0; b < nb; b++) {
+        size_t d1 = (b + 1) * ST_COL_BLOCK < n ? (b + 1) * ST_COL_BLOCK : n;
+        int any = 0;
+        for (k = 0; k < 4; k++)
+            for (d = b * ST_COL_BLOCK; d < d1; d++)
+                any |= w->cols[(size_t)k * n + d] != 0;
+        nz[b] = (unsigned char)any;
+    }
+}
+
 /* The columns of Keff^-1 at the w dofs of nodes e .. e+3 (one new solve
  * when the wheel has moved on by one element). */
 static int columns(wr_stretch *s, st_wheel *w, size_t e)
@@ -105,6 +121,7 @@ static int columns(wr_stretch *s, st_wheel *w, size_t e)
         return -1;
     w->el = e;
     w->have = 1;
+    column_blocks(s, w);
     return 0;
 }
 
@@ -319,16 +336,25 @@ static void rail_branches(wr_stretch *s)
     }
 }
 
-/* du += Q sum_k N_k col_k over a wheel's four columns in one pass (the
- * additions in the order k = 0 .. 3, as four passes would make them). */
-static void add_columns(double *restrict du, size_t n, const double *restrict cols, double Q,
-                        const double N[4])
+/* du += Q sum_k N_k col_k over wheel j's four columns in one pass (the
+ * additions in the order k = 0 .. 3, as four passes would make them),
+ * only on the blocks where a column is not zero (adding zeros leaves du
+ * as it is). */
+static void add_columns(wr_stretch *s, int j, double Q)
 {
-    const double *c0 = cols, *c1 = cols + n, *c2 = cols + 2 * n, *c3 = cols + 3 * n;
+    const size_t n = (size_t)s->n, nb = s->n_col_blocks;
+    const unsigned char *nz = s->col_nz + (size_t)j * nb;
+    const double *restrict c0 = s->w[j].cols, *N = s->w[j].N;
+    const double *restrict c1 = c0 + n, *restrict c2 = c0 + 2 * n, *restrict c3 = c0 + 3 * n;
     const double f0 = Q * N[0], f1 = Q * N[1], f2 = Q * N[2], f3 = Q * N[3];
-    size_t d;
-    for (d = 0; d < n; d++)
-        du[d] = (((du[d] + f0 * c0[d]) + f1 * c1[d]) + f2 * c2[d]) + f3 * c3[d];
+    double *restrict du = s->du;
+    size_t b, d;
+    for (b = 0; b < nb; b++) {
+        size_t d1 = (b + 1) * ST_COL_BLOCK < n ? (b + 1) * ST_COL_BLOCK : n;
+        if (nz[b])
+            for (d = b * ST_COL_BLOCK; d < d1; d++)
+                du[d] = (((du[d] + f0 * c0[d]) + f1 * c1[d]) + f2 * c2[d]) + f3 * c3[d];
+    }
 }
 
 /* 1 if every x[d] is finite (a flag over the dofs: the loop vectorises). */
@@ -388,6 +414,28 @@ static void springs(wr_stretch *s)
     }
 }
 
+/* The loads' work over the step, sum_d (p0 + p1)_d du_d / 2 in the order
+ * of the dofs.  The loads are zero on all but a few dofs: a block of
+ * them adds zeros (which leave the sum as it is), so only blocks with a
+ * load are summed. */
+#define WORK_BLOCK 16
+static double load_work(const double *restrict p0, const double *restrict p1,
+                        const double *restrict du, size_t n)
+{
+    double work = 0;
+    size_t d0, d;
+    for (d0 = 0; d0 < n; d0 += WORK_BLOCK) {
+        size_t d1 = d0 + WORK_BLOCK < n ? d0 + WORK_BLOCK : n;
+        int any = 0;
+        for (d = d0; d < d1; d++)
+            any |= p0[d] != 0 || p1[d] != 0;
+        if (any)
+            for (d = d0; d < d1; d++)
+                work += 0.5 * (p0[d] + p1[d]) * du[d];
+    }
+    return work;
+}
+
 /* Branches, velocities, accelerations, displacements, loads, wheels. */
 static void commit(wr_stretch *s, const double *Q, const double *delta, const double *zhat)
 {
@@ -438,7 +486,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
 {
     double A[WR_STRETCH_MAX_WHEELS], B[WR_STRETCH_MAX_WHEELS][WR_STRETCH_MAX_WHEELS];
     double Q[WR_STRETCH_MAX_WHEELS], delta[WR_STRETCH_MAX_WHEELS], zhat[WR_STRETCH_MAX_WHEELS];
-    size_t n, d, i;
+    size_t n, i;
     int st, j, flags = WR_OK;
     double work = 0, *tmp;
     if (!s)
@@ -447,9 +495,8 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
         return st;
     n = (size_t)s->n;
     predictor_rhs(s, nf, xf, F);
-    memcpy(s->du, s->rhs, n * sizeof *s->du);
     s->solves++;
-    if (wr__klu_solve(s->klu, 1, s->du) || wheels_setup(s, r, A, B, zhat))
+    if (wr__klu_solve_to(s->klu, s->rhs, s->du) || wheels_setup(s, r, A, B, zhat))
         return wr__msg(s->errmsg, WR_EINTERNAL, "KLU solve failed at step %zu", s->steps + 1);
     if (s->cfg.vehicle && wr__stretch_vehicle_predict(s, A, B, zhat))
         return wr__msg(s->errmsg, WR_EINTERNAL, "the vehicle's prediction failed at step %zu",
@@ -466,7 +513,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
         return wr__msg(s->errmsg, WR_EINTERNAL, "the vehicle's state is not finite at step %zu",
                        s->steps + 1);
     for (j = 0; j < s->nw; j++)
-        add_columns(s->du, n, s->w[j].cols, Q[j], s->w[j].N);
+        add_columns(s, j, Q[j]);
     memset(s->p1, 0, n * sizeof *s->p1);
     for (i = 0; i < nf; i++) {
         double N[4];
@@ -477,11 +524,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     wr__stretch_gap_load(s, s->p1);
     if (!all_finite(s->du, n))
         return wr__msg(s->errmsg, WR_EINTERNAL, "non-finite state at step %zu", s->steps + 1);
-    for (d = 0; d < n; d++) { /* the loads are zero on all but a few dofs */
-        double p = s->p0[d] + s->p1[d];
-        if (p != 0)
-            work += 0.5 * p * s->du[d];
-    }
+    work = load_work(s->p0, s->p1, s->du, n);
     commit(s, Q, delta, zhat);
     wr__stretch_gap_commit(s);
     if (s->cfg.vehicle)
@@ -532,31 +575,43 @@ int wr_stretch_run(wr_stretch *s, size_t n, const double *r, double *force, doub
     return flags;
 }
 
-/* The predictor's inputs that commit keeps from one step to the next:
- * the springs' branch parameters side by side, their forces, y. */
-static int step_inputs(wr_stretch *s)
+/* The step's own arrays: the springs' branch parameters side by side,
+ * their predictor forces, the wheels' column zero maps. */
+static int step_arrays(wr_stretch *s)
 {
     size_t i, n = (size_t)s->n;
     s->br_e = malloc((s->n_br + 1) * sizeof *s->br_e);
     s->br_g = malloc((s->n_br + 1) * sizeof *s->br_g);
     s->sf = malloc((s->n_spr + 1) * sizeof *s->sf);
-    if (!s->br_e || !s->br_g || !s->sf)
+    s->n_col_blocks = (n + ST_COL_BLOCK - 1) / ST_COL_BLOCK;
+    s->col_nz = calloc((size_t)(s->nw ? s->nw : 1) * s->n_col_blocks, 1);
+    if (!s->br_e || !s->br_g || !s->sf || !s->col_nz)
         return -1;
     for (i = 0; i < s->n_br; i++) {
         s->br_e[i] = s->br[i].e;
         s->br_g[i] = s->br[i].g;
     }
+    return 0;
+}
+
+/* What commit keeps for the next predictor, from the start state: the
+ * springs' forces, y. */
+static void predictor_inputs(wr_stretch *s)
+{
+    size_t i, n = (size_t)s->n;
     for (i = 0; i < s->n_spr; i++)
         s->sf[i] = spring_history(s, &s->spr[i]);
     for (i = 0; i < n; i++)
         s->rsum[ST_MAX_RAILS * n + i] = 4.0 / s->cfg.dt * s->v[i] + 2.0 * s->a[i];
-    return 0;
 }
 
 int wr__stretch_start(wr_stretch *s, wr_error *err)
 {
     int j, loaded = 0;
     wr_error e2;
+    if (step_arrays(s))
+        return wr__err(err, WR_ENOMEM, "out of memory for the step's %zu branch forces",
+                       s->n_br);
     for (j = 0; j < s->nw; j++) {
         st_wheel *w = &s->w[j];
         w->n0 = wr__stretch_spread(s, w->p.x0, 0, w->N);
@@ -595,9 +650,7 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
     }
     if (s->n_gap && (j = wr__stretch_gap_start(s, loaded, err)) != WR_OK)
         return j;
-    if (step_inputs(s))
-        return wr__err(err, WR_ENOMEM, "out of memory for the step's %zu branch forces",
-                       s->n_br);
+    predictor_inputs(s);
     wr__stretch_envelope_update(s);
     return WR_OK;
 }

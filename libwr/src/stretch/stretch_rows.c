@@ -1,0 +1,271 @@
+/* stretch_rows.c — the rows of matrices side by side and their product
+ * (stretch_rows.h): single rows, pairs of rows with the same columns, and
+ * rail nodes kept as blocks. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "stretch/stretch_rows.h"
+
+enum { ROWS_SINGLE, ROWS_PAIR, ROWS_NODE };
+
+#define NODE_LEN 12  /* a node row: six columns in each of two runs */
+#define NODE_REC 16  /* its record: DK, FK, DM, FM, each 2 x 2 */
+
+/* A record holds, for rows r, r + 1 (a = 0, 1) and the runs' first
+ * columns A (of K) and B (of M), column-major 2 x 2 blocks:
+ * DK[2b + a] = A(r + a, A + 2 + b), FK[2b + a] = A(r + a, A + 4 + b),
+ * the same for M at B.  The backward block A(r + a, A + b) is, by
+ * symmetry, FK[2a + b] of the record of the rows before. */
+
+/* The rows of the side-by-side matrix in compressed rows (p, i, x). */
+static int side_rows(int n, int nm, const wr__csc *const *m, int **pp, int **pi, double **px)
+{
+    size_t nnz = 0, q = 0;
+    int r, k, j, *p, *ix;
+    double *x;
+    for (k = 0; k < nm; k++)
+        if (m[k])
+            nnz += (size_t)m[k]->p[n];
+    *pp = p = malloc((size_t)(n + 1) * sizeof *p);
+    *pi = ix = malloc((nnz ? nnz : 1) * sizeof *ix);
+    *px = x = malloc((nnz ? nnz : 1) * sizeof *x);
+    if (!p || !ix || !x)
+        return WR_ENOMEM;
+    for (r = 0; r < n; r++) {
+        p[r] = (int)q;
+        for (k = 0; k < nm; k++) /* symmetric: row r is column r */
+            for (j = m[k] ? m[k]->p[r] : 0; m[k] && j < m[k]->p[r + 1]; j++) {
+                ix[q] = k * n + m[k]->i[j];
+                x[q++] = m[k]->x[j];
+            }
+    }
+    p[n] = (int)q;
+    return WR_OK;
+}
+
+static int same_columns(const int *p, const int *ix, int r)
+{
+    int len = p[r + 1] - p[r], k;
+    if (len == 0 || p[r + 2] - p[r + 1] != len)
+        return 0;
+    for (k = 0; k < len; k++)
+        if (ix[p[r] + k] != ix[p[r + 1] + k])
+            return 0;
+    return 1;
+}
+
+/* Rows r, r + 1 with the same columns: two runs of six consecutive ones. */
+static int node_columns(const int *p, const int *ix, int r)
+{
+    const int *c = ix + p[r];
+    int k;
+    if (p[r + 1] - p[r] != NODE_LEN)
+        return 0;
+    for (k = 1; k < NODE_LEN; k++)
+        if (k != NODE_LEN / 2 && c[k] != c[k - 1] + 1)
+            return 0;
+    return 1;
+}
+
+/* Node rows r, r + 1 (values v0, v1 in column order) into record R; 1 if
+ * the record P of the rows before holds their backward blocks bit for bit
+ * (else the caller stores them in a record of their own). */
+static int node_record(const double *v0, const double *v1, double *R, const double *P)
+{
+    const double *v[2];
+    int a, b, m, same = P != NULL;
+    v[0] = v0;
+    v[1] = v1;
+    for (m = 0; m < 2; m++) /* K, then M */
+        for (a = 0; a < 2; a++)
+            for (b = 0; b < 2; b++) {
+                const double *row = v[a] + 6 * m;
+                R[8 * m + 2 * b + a] = row[2 + b];
+                R[8 * m + 4 + 2 * b + a] = row[4 + b];
+                if (same && memcmp(&P[8 * m + 4 + 2 * a + b], &row[b], sizeof *row))
+                    same = 0;
+            }
+    return same;
+}
+
+/* The backward blocks of node rows r, r + 1 as the record before would
+ * hold them (FK, FM slots of a record). */
+static void own_backward(const double *v0, const double *v1, double *P)
+{
+    int a, b, m;
+    memset(P, 0, NODE_REC * sizeof *P);
+    for (m = 0; m < 2; m++)
+        for (a = 0; a < 2; a++)
+            for (b = 0; b < 2; b++)
+                P[8 * m + 4 + 2 * a + b] = (a ? v1 : v0)[6 * m + b];
+}
+
+/* Unit u from rows r (and r + 1); *q, *cx: the next free i and x. */
+static int add_unit(wr__rows *o, int u, int r, const int *p, const int *ix, const double *x,
+                    int *q, int *cx, int *prev)
+{
+    int two = r + 1 < o->n && same_columns(p, ix, r), len = p[r + 1] - p[r], k;
+    o->row[u] = r;
+    o->p[u] = *q;
+    if (two && node_columns(p, ix, r)) {
+        const double *P = *prev >= 0 && o->i[o->p[*prev]] == ix[p[r]] - 2 &&
+                                  o->i[o->p[*prev] + 1] == ix[p[r] + NODE_LEN / 2] - 2
+                              ? o->x + o->c[*prev] : NULL;
+        if (!node_record(x + p[r], x + p[r + 1], o->x + *cx, P)) {
+            own_backward(x + p[r], x + p[r + 1], o->x + *cx);
+            P = o->x + *cx;
+            *cx += NODE_REC;
+            node_record(x + p[r], x + p[r + 1], o->x + *cx, NULL);
+        }
+        o->kind[u] = ROWS_NODE;
+        o->c[u] = *cx;
+        o->i[*q] = ix[p[r]];
+        o->i[*q + 1] = ix[p[r] + NODE_LEN / 2];
+        o->i[*q + 2] = (int)(P - o->x);
+        *q += 3;
+        *cx += NODE_REC;
+        *prev = u;
+        return 2;
+    }
+    o->kind[u] = two ? ROWS_PAIR : ROWS_SINGLE;
+    o->c[u] = *cx;
+    for (k = 0; k < len; k++) {
+        o->i[*q + k] = ix[p[r] + k];
+        if (two) { /* interleaved: row r, row r + 1 */
+            o->x[*cx + 2 * k] = x[p[r] + k];
+            o->x[*cx + 2 * k + 1] = x[p[r + 1] + k];
+        } else
+            o->x[*cx + k] = x[p[r] + k];
+    }
+    *q += len;
+    *cx += two ? 2 * len : len;
+    *prev = -1;
+    return two ? 2 : 1;
+}
+
+int wr__rows_side_by_side(int n, int nm, const wr__csc *const *m, wr__rows *out)
+{
+    int *p = NULL, *ix = NULL, r, u = 0, q = 0, cx = 0, prev = -1, st;
+    double *x = NULL;
+    memset(out, 0, sizeof *out);
+    if ((st = side_rows(n, nm, m, &p, &ix, &x)) == WR_OK) {
+        size_t nx = (size_t)p[n] + (size_t)NODE_REC * ((size_t)n / 2 + 1);
+        out->n = n;
+        out->row = malloc((size_t)(n + 1) * sizeof *out->row);
+        out->p = malloc((size_t)(n + 1) * sizeof *out->p);
+        out->c = malloc((size_t)(n + 1) * sizeof *out->c);
+        out->kind = malloc((size_t)(n + 1) * sizeof *out->kind);
+        out->i = malloc((size_t)(p[n] + 3) * sizeof *out->i);
+        out->x = malloc(nx * sizeof *out->x);
+        st = out->row && out->p && out->c && out->kind && out->i && out->x ? WR_OK : WR_ENOMEM;
+    }
+    for (r = 0; st == WR_OK && r < n; u++)
+        r += add_unit(out, u, r, p, ix, x, &q, &cx, &prev);
+    if (st == WR_OK) {
+        out->n_units = u;
+        out->p[u] = q;
+        out->c[u] = cx;
+    }
+    free(p);
+    free(ix);
+    free(x);
+    return st;
+}
+
+void wr__rows_free(wr__rows *a)
+{
+    free(a->row);
+    free(a->p);
+    free(a->c);
+    free(a->kind);
+    free(a->i);
+    free(a->x);
+    memset(a, 0, sizeof *a);
+}
+
+/* Rows r and r + 1 over their shared columns ci[0 .. len-1], coefficients
+ * cx interleaved; each row's sums as a single row's. */
+static void pair_mul(const int *ci, const double *cx, int len, const double *x, double *y0,
+                     double *y1)
+{
+    double s0a = 0, s0b = 0, s1a = 0, s1b = 0;
+    int k;
+    for (k = 0; k + 1 < len; k += 2) {
+        double x0 = x[ci[k]], x1 = x[ci[k + 1]];
+        s0a += cx[2 * k] * x0;
+        s0b += cx[2 * k + 1] * x0;
+        s1a += cx[2 * k + 2] * x1;
+        s1b += cx[2 * k + 3] * x1;
+    }
+    if (k < len) {
+        s0a += cx[2 * k] * x[ci[k]];
+        s0b += cx[2 * k + 1] * x[ci[k]];
+    }
+    *y0 = s0a + s1a;
+    *y1 = s0b + s1b;
+}
+
+/* A node's rows from record R and the backward blocks in record P: the
+ * twelve products of each row in column order, alternately into two
+ * sums. */
+static void node_mul(const double *R, const double *P, const double *xa, const double *xb,
+                     double *y)
+{
+    int a;
+    for (a = 0; a < 2; a++) {
+        double s0 = 0, s1 = 0;
+        s0 += P[4 + 2 * a] * xa[0];
+        s1 += P[4 + 2 * a + 1] * xa[1];
+        s0 += R[a] * xa[2];
+        s1 += R[2 + a] * xa[3];
+        s0 += R[4 + a] * xa[4];
+        s1 += R[6 + a] * xa[5];
+        s0 += P[12 + 2 * a] * xb[0];
+        s1 += P[12 + 2 * a + 1] * xb[1];
+        s0 += R[8 + a] * xb[2];
+        s1 += R[10 + a] * xb[3];
+        s0 += R[12 + a] * xb[4];
+        s1 += R[14 + a] * xb[5];
+        y[a] = s0 + s1;
+    }
+}
+
+/* A single row: two sums, half the chain of additions. */
+static double row_mul(const int *ci, const double *cx, int len, const double *x)
+{
+    double s0 = 0, s1 = 0;
+    int k;
+    for (k = 0; k + 1 < len; k += 2) {
+        s0 += cx[k] * x[ci[k]];
+        s1 += cx[k + 1] * x[ci[k + 1]];
+    }
+    if (k < len)
+        s0 += cx[k] * x[ci[k]];
+    return s0 + s1;
+}
+
+void wr__rows_mul(const wr__rows *a, const double *x, const double *z, double *y)
+{
+    int u;
+    for (u = 0; u < a->n_units; u++) {
+        const int *ci = a->i + a->p[u], len = a->p[u + 1] - a->p[u], r = a->row[u];
+        const double *cx = a->x + a->c[u];
+        switch (a->kind[u]) {
+        case ROWS_NODE:
+            node_mul(cx, a->x + ci[2], x + ci[0], x + ci[1], y + r);
+            break;
+        case ROWS_PAIR:
+            pair_mul(ci, cx, len, x, &y[r], &y[r + 1]);
+            break;
+        default:
+            y[r] = row_mul(ci, cx, len, x);
+            if (z)
+                y[r] -= z[r];
+            continue;
+        }
+        if (z) {
+            y[r] -= z[r];
+            y[r + 1] -= z[r + 1];
+        }
+    }
+}
