@@ -10,9 +10,12 @@
 struct wr__band {
     int n, w;
     int *perm;   /* position -> original index */
-    double *L;   /* [n][w + 1]: L[i][k] at L[i (w + 1) + k - i + w]; after
-                    the factorisation the off-diagonal ones over L[i][i] */
-    double *U;   /* [n][w]: L[m][i] / L[i][i], i < m <= i + w, at U[i w + m - i - 1] */
+    double *L;   /* [n + w][w + 1]: L[i][k] at L[i (w + 1) + k - i + w] (w
+                    zero rows after the last); after the factorisation the
+                    off-diagonal ones over L[i][i] (w = 4: as they are, the
+                    diagonal's place holding 1 / L[i][i]) */
+    double *U;   /* [n][w]: L[m][i] / L[i][i], i < m <= i + w, at U[i w + m - i - 1]
+                    (not for w = 4) */
     double *dinv; /* [n]: 1 / L[i][i] */
     double *t;   /* [n] scratch of a solve */
 };
@@ -70,6 +73,11 @@ static int factor(wr__band *b)
 static int scaled(wr__band *b)
 {
     int n = b->n, w = b->w, i, m;
+    if (w == 4) { /* solve_4 scales as it goes: half the coefficients to read */
+        for (i = 0; i < n; i++)
+            b->L[(size_t)i * 5 + 4] = 1.0 / b->L[(size_t)i * 5 + 4];
+        return 0;
+    }
     b->U = calloc((size_t)n * (size_t)(w > 0 ? w : 1), sizeof *b->U);
     b->dinv = malloc((size_t)n * sizeof *b->dinv);
     if (!b->U || !b->dinv)
@@ -106,7 +114,7 @@ wr__band *wr__band_create(int n, const int *p, const int *ix, const double *x, i
     if (w > max_width)
         goto fail;
     b->w = w;
-    b->L = calloc((size_t)n * (size_t)(w + 1), sizeof *b->L);
+    b->L = calloc((size_t)(n + w) * (size_t)(w + 1), sizeof *b->L);
     if (!b->L)
         goto fail;
     for (c = 0; c < n; c++)
@@ -166,18 +174,22 @@ static void solve_any(const wr__band *b, const double *in, double *out)
 /* The same for the half bandwidth 4 of a rail with sleepers, the last four
  * values of each pass kept in locals (registers: reading back values just
  * stored waits for the stores, which made the general loop about three
- * times slower).  Entries of L and U outside the matrix are zero, so the
- * first rows need no bound. */
+ * times slower).  One array of coefficients for both passes: row i of L
+ * and 1 / L[i][i], each scaled coefficient made as the general solve
+ * stores it (L[i][k] / L[i][i] forward, L[m][i] / L[i][i] backward: the
+ * same products, off the critical path).  Entries of L outside the matrix
+ * are zero, so the first and last rows need no bound. */
 static void solve_4(const wr__band *b, const double *in, double *out)
 {
     const int n = b->n;
-    const double *L = b->L, *U = b->U, *dinv = b->dinv;
+    const double *L = b->L;
     const int *perm = b->perm;
     double *t = b->t, y1 = 0, y2 = 0, y3 = 0, y4 = 0;
     int i;
     for (i = 0; i < n; i++) { /* y_k = y[i - k] */
-        const double *Li = L + (size_t)i * 5;
-        double sum = in[perm[i]] * dinv[i] - Li[0] * y4 - Li[1] * y3 - Li[2] * y2 - Li[3] * y1;
+        const double *Li = L + (size_t)i * 5, d = Li[4];
+        double sum = in[perm[i]] * d - (Li[0] * d) * y4 - (Li[1] * d) * y3 - (Li[2] * d) * y2 -
+                     (Li[3] * d) * y1;
         y4 = y3;
         y3 = y2;
         y2 = y1;
@@ -185,9 +197,10 @@ static void solve_4(const wr__band *b, const double *in, double *out)
         t[i] = sum;
     }
     y1 = y2 = y3 = y4 = 0;
-    for (i = n - 1; i >= 0; i--) { /* y_k = z[i + k] */
-        const double *Ui = U + (size_t)i * 4;
-        double sum = t[i] * dinv[i] - Ui[3] * y4 - Ui[2] * y3 - Ui[1] * y2 - Ui[0] * y1;
+    for (i = n - 1; i >= 0; i--) { /* y_k = z[i + k]; L[i + k][i] in row i + k */
+        const double *Li = L + (size_t)i * 5, d = Li[4];
+        double sum = t[i] * d - (Li[20] * d) * y4 - (Li[16] * d) * y3 - (Li[12] * d) * y2 -
+                     (Li[8] * d) * y1;
         y4 = y3;
         y3 = y2;
         y2 = y1;
