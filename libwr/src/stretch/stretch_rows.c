@@ -69,7 +69,7 @@ static int node_columns(const int *p, const int *ix, int r)
 
 /* Node rows r, r + 1 (values v0, v1 in column order) into record R; 1 if
  * the record P of the rows before holds their backward blocks bit for bit
- * (else the caller stores them in a record of their own). */
+ * (else they start a run of their own). */
 static int node_record(const double *v0, const double *v1, double *R, const double *P)
 {
     const double *v[2];
@@ -89,7 +89,7 @@ static int node_record(const double *v0, const double *v1, double *R, const doub
 }
 
 /* The backward blocks of node rows r, r + 1 as the record before would
- * hold them (FK, FM slots of a record). */
+ * hold them (FK, FM slots of a record): a run's first record. */
 static void own_backward(const double *v0, const double *v1, double *P)
 {
     int a, b, m;
@@ -100,34 +100,46 @@ static void own_backward(const double *v0, const double *v1, double *P)
                 P[8 * m + 4 + 2 * a + b] = (a ? v1 : v0)[6 * m + b];
 }
 
-/* Unit u from rows r (and r + 1); *q, *cx: the next free i and x. */
-static int add_unit(wr__rows *o, int u, int r, const int *p, const int *ix, const double *x,
-                    int *q, int *cx, int *prev)
+/* Rows r, r + 1 continue node run u (the next rows of its node, columns
+ * two further on, backward blocks those of its last record)? */
+static int continues(const wr__rows *o, int u, int r, const int *p, const int *ix)
 {
-    int two = r + 1 < o->n && same_columns(p, ix, r), len = p[r + 1] - p[r], k;
-    o->row[u] = r;
-    o->p[u] = *q;
+    return u >= 0 && o->kind[u] == ROWS_NODE &&
+           o->row[u] + 2 * (o->c[u + 1] - o->c[u] - NODE_REC) / NODE_REC == r &&
+           o->i[o->p[u]] + (r - o->row[u]) == ix[p[r]] &&
+           o->i[o->p[u] + 1] + (r - o->row[u]) == ix[p[r] + NODE_LEN / 2];
+}
+
+/* Unit u from rows r (and r + 1), or rows r, r + 1 added to node run u - 1
+ * (*pu stays); *q, *cx: the next free i and x.  Returns the rows taken. */
+static int add_unit(wr__rows *o, int *pu, int r, const int *p, const int *ix, const double *x,
+                    int *q, int *cx)
+{
+    int u = *pu, two = r + 1 < o->n && same_columns(p, ix, r), len = p[r + 1] - p[r], k;
     if (two && node_columns(p, ix, r)) {
-        const double *P = *prev >= 0 && o->i[o->p[*prev]] == ix[p[r]] - 2 &&
-                                  o->i[o->p[*prev] + 1] == ix[p[r] + NODE_LEN / 2] - 2
-                              ? o->x + o->c[*prev] : NULL;
-        if (!node_record(x + p[r], x + p[r + 1], o->x + *cx, P)) {
-            own_backward(x + p[r], x + p[r + 1], o->x + *cx);
-            P = o->x + *cx;
+        if (continues(o, u - 1, r, p, ix) &&
+            node_record(x + p[r], x + p[r + 1], o->x + *cx, o->x + *cx - NODE_REC)) {
             *cx += NODE_REC;
-            node_record(x + p[r], x + p[r + 1], o->x + *cx, NULL);
+            o->c[u] = *cx; /* the run's end */
+            return 2;
         }
         o->kind[u] = ROWS_NODE;
+        o->row[u] = r;
+        o->p[u] = *q;
         o->c[u] = *cx;
+        own_backward(x + p[r], x + p[r + 1], o->x + *cx);
+        node_record(x + p[r], x + p[r + 1], o->x + *cx + NODE_REC, NULL);
         o->i[*q] = ix[p[r]];
         o->i[*q + 1] = ix[p[r] + NODE_LEN / 2];
-        o->i[*q + 2] = (int)(P - o->x);
-        *q += 3;
-        *cx += NODE_REC;
-        *prev = u;
+        *q += 2;
+        *cx += 2 * NODE_REC;
+        *pu = u + 1;
+        o->c[u + 1] = *cx;
         return 2;
     }
     o->kind[u] = two ? ROWS_PAIR : ROWS_SINGLE;
+    o->row[u] = r;
+    o->p[u] = *q;
     o->c[u] = *cx;
     for (k = 0; k < len; k++) {
         o->i[*q + k] = ix[p[r] + k];
@@ -139,13 +151,14 @@ static int add_unit(wr__rows *o, int u, int r, const int *p, const int *ix, cons
     }
     *q += len;
     *cx += two ? 2 * len : len;
-    *prev = -1;
+    *pu = u + 1;
+    o->c[u + 1] = *cx;
     return two ? 2 : 1;
 }
 
 int wr__rows_side_by_side(int n, int nm, const wr__csc *const *m, wr__rows *out)
 {
-    int *p = NULL, *ix = NULL, r, u = 0, q = 0, cx = 0, prev = -1, st;
+    int *p = NULL, *ix = NULL, r, u = 0, q = 0, cx = 0, st;
     double *x = NULL;
     memset(out, 0, sizeof *out);
     if ((st = side_rows(n, nm, m, &p, &ix, &x)) == WR_OK) {
@@ -159,13 +172,12 @@ int wr__rows_side_by_side(int n, int nm, const wr__csc *const *m, wr__rows *out)
         out->x = malloc(nx * sizeof *out->x);
         st = out->row && out->p && out->c && out->kind && out->i && out->x ? WR_OK : WR_ENOMEM;
     }
-    for (r = 0; st == WR_OK && r < n; u++)
-        r += add_unit(out, u, r, p, ix, x, &q, &cx, &prev);
-    if (st == WR_OK) {
-        out->n_units = u;
+    for (r = 0; st == WR_OK && r < n;) {
+        r += add_unit(out, &u, r, p, ix, x, &q, &cx);
         out->p[u] = q;
-        out->c[u] = cx;
     }
+    if (st == WR_OK)
+        out->n_units = u;
     free(p);
     free(ix);
     free(x);
@@ -205,28 +217,32 @@ static void pair_mul(const int *ci, const double *cx, int len, const double *x, 
     *y1 = s0b + s1b;
 }
 
-/* A node's rows from record R and the backward blocks in record P: the
- * twelve products of each row in column order, alternately into two
- * sums. */
-static void node_mul(const double *R, const double *P, const double *xa, const double *xb,
-                     double *y)
+/* A run of m nodes from rows r: node t's rows from its record and the
+ * backward blocks of the record before (the run's first: its own), the
+ * twelve products of each row in column order alternately into two sums;
+ * y = sums - z. */
+static void node_run(const double *cx, int m, const double *xa, const double *xb, double *y,
+                     const double *z)
 {
-    int a;
-    for (a = 0; a < 2; a++) {
-        double s0 = 0, s1 = 0;
-        s0 += P[4 + 2 * a] * xa[0];
-        s1 += P[4 + 2 * a + 1] * xa[1];
-        s0 += R[a] * xa[2];
-        s1 += R[2 + a] * xa[3];
-        s0 += R[4 + a] * xa[4];
-        s1 += R[6 + a] * xa[5];
-        s0 += P[12 + 2 * a] * xb[0];
-        s1 += P[12 + 2 * a + 1] * xb[1];
-        s0 += R[8 + a] * xb[2];
-        s1 += R[10 + a] * xb[3];
-        s0 += R[12 + a] * xb[4];
-        s1 += R[14 + a] * xb[5];
-        y[a] = s0 + s1;
+    const double *P = cx, *R = cx + NODE_REC;
+    int t, a;
+    for (t = 0; t < m; t++, P = R, R += NODE_REC, xa += 2, xb += 2, y += 2) {
+        for (a = 0; a < 2; a++) {
+            double s0 = 0, s1 = 0;
+            s0 += P[4 + 2 * a] * xa[0];
+            s1 += P[4 + 2 * a + 1] * xa[1];
+            s0 += R[a] * xa[2];
+            s1 += R[2 + a] * xa[3];
+            s0 += R[4 + a] * xa[4];
+            s1 += R[6 + a] * xa[5];
+            s0 += P[12 + 2 * a] * xb[0];
+            s1 += P[12 + 2 * a + 1] * xb[1];
+            s0 += R[8 + a] * xb[2];
+            s1 += R[10 + a] * xb[3];
+            s0 += R[12 + a] * xb[4];
+            s1 += R[14 + a] * xb[5];
+            y[a] = z ? (s0 + s1) - z[2 * t + a] : s0 + s1;
+        }
     }
 }
 
@@ -252,20 +268,20 @@ void wr__rows_mul(const wr__rows *a, const double *x, const double *z, double *y
         const double *cx = a->x + a->c[u];
         switch (a->kind[u]) {
         case ROWS_NODE:
-            node_mul(cx, a->x + ci[2], x + ci[0], x + ci[1], y + r);
+            node_run(cx, (a->c[u + 1] - a->c[u]) / NODE_REC - 1, x + ci[0], x + ci[1], y + r,
+                     z ? z + r : NULL);
             break;
         case ROWS_PAIR:
             pair_mul(ci, cx, len, x, &y[r], &y[r + 1]);
+            if (z) {
+                y[r] -= z[r];
+                y[r + 1] -= z[r + 1];
+            }
             break;
         default:
             y[r] = row_mul(ci, cx, len, x);
             if (z)
                 y[r] -= z[r];
-            continue;
-        }
-        if (z) {
-            y[r] -= z[r];
-            y[r + 1] -= z[r + 1];
         }
     }
 }
