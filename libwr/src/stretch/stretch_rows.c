@@ -220,29 +220,44 @@ static void pair_mul(const int *ci, const double *cx, int len, const double *x, 
 /* A run of m nodes from rows r: node t's rows from its record and the
  * backward blocks of the record before (the run's first: its own), the
  * twelve products of each row in column order alternately into two sums;
- * y = sums - z. */
-static void node_run(const double *cx, int m, const double *xa, const double *xb, double *y,
-                     const double *z)
+ * y = sums - z.  The two rows as lanes (the compiler pairs them). */
+static void node_run(const double *restrict cx, int m, const double *restrict xa,
+                     const double *restrict xb, double *restrict y, const double *restrict z)
 {
     const double *P = cx, *R = cx + NODE_REC;
     int t, a;
     for (t = 0; t < m; t++, P = R, R += NODE_REC, xa += 2, xb += 2, y += 2) {
+        double s0[2], s1[2];
         for (a = 0; a < 2; a++) {
-            double s0 = 0, s1 = 0;
-            s0 += P[4 + 2 * a] * xa[0];
-            s1 += P[4 + 2 * a + 1] * xa[1];
-            s0 += R[a] * xa[2];
-            s1 += R[2 + a] * xa[3];
-            s0 += R[4 + a] * xa[4];
-            s1 += R[6 + a] * xa[5];
-            s0 += P[12 + 2 * a] * xb[0];
-            s1 += P[12 + 2 * a + 1] * xb[1];
-            s0 += R[8 + a] * xb[2];
-            s1 += R[10 + a] * xb[3];
-            s0 += R[12 + a] * xb[4];
-            s1 += R[14 + a] * xb[5];
-            y[a] = z ? (s0 + s1) - z[2 * t + a] : s0 + s1;
+            s0[a] = 0;
+            s1[a] = 0;
         }
+        for (a = 0; a < 2; a++)
+            s0[a] += P[4 + 2 * a] * xa[0];
+        for (a = 0; a < 2; a++)
+            s1[a] += P[4 + 2 * a + 1] * xa[1];
+        for (a = 0; a < 2; a++)
+            s0[a] += R[a] * xa[2];
+        for (a = 0; a < 2; a++)
+            s1[a] += R[2 + a] * xa[3];
+        for (a = 0; a < 2; a++)
+            s0[a] += R[4 + a] * xa[4];
+        for (a = 0; a < 2; a++)
+            s1[a] += R[6 + a] * xa[5];
+        for (a = 0; a < 2; a++)
+            s0[a] += P[12 + 2 * a] * xb[0];
+        for (a = 0; a < 2; a++)
+            s1[a] += P[12 + 2 * a + 1] * xb[1];
+        for (a = 0; a < 2; a++)
+            s0[a] += R[8 + a] * xb[2];
+        for (a = 0; a < 2; a++)
+            s1[a] += R[10 + a] * xb[3];
+        for (a = 0; a < 2; a++)
+            s0[a] += R[12 + a] * xb[4];
+        for (a = 0; a < 2; a++)
+            s1[a] += R[14 + a] * xb[5];
+        for (a = 0; a < 2; a++)
+            y[a] = z ? (s0[a] + s1[a]) - z[2 * t + a] : s0[a] + s1[a];
     }
 }
 

@@ -286,13 +286,24 @@ static int check_inputs(const wr_stretch *s, const double *r, size_t nf, const d
     return WR_OK;
 }
 
+/* The rail branches are the step's one loop bound by arithmetic (ten
+ * branches a dof): on x86-64 also an AVX2 build of it, chosen at run time.
+ * Without FMA the two builds make the same operations in the same order
+ * (the loops run over independent dofs): bit for bit the same states. */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WR_NO_SIMD)
+#define RAIL_AVX2 1
+#define RAIL_INLINE __attribute__((always_inline)) static inline
+#else
+#define RAIL_INLINE static
+#endif
+
 /* One block of ST_RB_BLOCK rail dofs (du zero-padded past the group's
  * end): every branch's state q_j = e_j q_j + (tau_j/dt)(1 - e_j) du, and
  * their history sum in the branches' order.  The fixed block keeps the
  * sums in registers; the innermost loop runs over independent dofs (it
  * vectorises) and the states are read in one stream. */
-static void rail_block(const st_branch *restrict b, int nb, const double *restrict du,
-                       double *restrict q, double *restrict sum)
+RAIL_INLINE void rail_block(const st_branch *restrict b, int nb, const double *restrict du,
+                            double *restrict q, double *restrict sum)
 {
     double acc[ST_RB_BLOCK] = {0}, dd[ST_RB_BLOCK];
     int j, k;
@@ -310,29 +321,60 @@ static void rail_block(const st_branch *restrict b, int nb, const double *restri
         sum[k] = acc[k];
 }
 
+/* A group's len rail dofs from du: states q, history sums into acc. */
+RAIL_INLINE void rail_group_body(const st_branch *b, int nb, const double *du, double *q,
+                                 double *acc, int len)
+{
+    int d0, k;
+    for (d0 = 0; d0 + ST_RB_BLOCK <= len; d0 += ST_RB_BLOCK, q += nb * ST_RB_BLOCK)
+        rail_block(b, nb, du + d0, q, acc + d0);
+    if (d0 < len) { /* the padded last block */
+        double dd[ST_RB_BLOCK] = {0}, sum[ST_RB_BLOCK];
+        for (k = 0; k < len - d0; k++)
+            dd[k] = du[d0 + k];
+        rail_block(b, nb, dd, q, sum);
+        for (k = 0; k < len - d0; k++)
+            acc[d0 + k] = sum[k];
+    }
+}
+
+static void rail_group(const st_branch *b, int nb, const double *du, double *q, double *acc,
+                       int len)
+{
+    rail_group_body(b, nb, du, q, acc, len);
+}
+
+#ifdef RAIL_AVX2
+__attribute__((target("avx2"))) static void rail_group_avx2(const st_branch *b, int nb,
+                                                            const double *du, double *q,
+                                                            double *acc, int len)
+{
+    rail_group_body(b, nb, du, q, acc, len);
+}
+#endif
+
 /* The rail's Maxwell branches on each group's own rail dofs, and their
  * history sum per group (the next predictor's). */
 static void rail_branches(wr_stretch *s)
 {
     size_t n = (size_t)s->n;
-    int g, d0, k;
+    int g;
+#ifdef RAIL_AVX2
+    int avx2 = __builtin_cpu_supports("avx2");
+#endif
     for (g = 0; g < ST_MAX_RAILS; g++) {
         const st_branch *b = s->rb + s->rb_first[g];
         const int nb = s->rb_n[g], lo = s->rg_lo[g], len = s->rg_hi[g] - s->rg_lo[g];
         double *q = s->rf + s->rf_off[g], *acc = s->rsum + (size_t)g * n + lo;
-        const double *du = s->du + lo;
         if (!s->rail_has_branches[g])
             continue;
-        for (d0 = 0; d0 + ST_RB_BLOCK <= len; d0 += ST_RB_BLOCK, q += nb * ST_RB_BLOCK)
-            rail_block(b, nb, du + d0, q, acc + d0);
-        if (d0 < len) { /* the padded last block */
-            double dd[ST_RB_BLOCK] = {0}, sum[ST_RB_BLOCK];
-            for (k = 0; k < len - d0; k++)
-                dd[k] = du[d0 + k];
-            rail_block(b, nb, dd, q, sum);
-            for (k = 0; k < len - d0; k++)
-                acc[d0 + k] = sum[k];
+#ifdef RAIL_AVX2
+        if (avx2) {
+            rail_group_avx2(b, nb, s->du + lo, q, acc, len);
+            continue;
         }
+#endif
+        rail_group(b, nb, s->du + lo, q, acc, len);
     }
 }
 
