@@ -6,7 +6,6 @@
  * the load-free predictor solved once, the wheels' compliance from cached
  * columns of Keff^-1 at their elements' dofs, the Hertz equations of the
  * step, then the Maxwell branches, velocities and accelerations. */
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,11 +92,10 @@ static void column_blocks(wr_stretch *s, const st_wheel *w)
     int k;
     for (b = 0; b < nb; b++) {
         size_t d1 = (b + 1) * ST_COL_BLOCK < n ? (b + 1) * ST_COL_BLOCK : n;
-        int any = 0;
-        for (k = 0; k < 4; k++)
-            for (d = b * ST_COL_BLOCK; d < d1; d++)
-                any |= w->cols[(size_t)k * n + d] != 0;
-        nz[b] = (unsigned char)any;
+        nz[b] = 0;
+        for (k = 0; k < 4 && !nz[b]; k++)
+            for (d = b * ST_COL_BLOCK; d < d1 && !nz[b]; d++)
+                nz[b] = w->cols[(size_t)k * n + d] != 0;
     }
 }
 
@@ -399,14 +397,20 @@ static void add_columns(wr_stretch *s, int j, double Q)
     }
 }
 
-/* 1 if every x[d] is finite (a flag over the dofs: the loop vectorises). */
-static int all_finite(const double *x, size_t n)
+/* 1 if every x[d] is finite: x 0 is 0 for a finite x, else NaN, summed in
+ * four lanes (a loop the compiler vectorises, which it does not with a
+ * flag). */
+static int all_finite(const double *restrict x, size_t n)
 {
+    double m[4] = {0, 0, 0, 0};
     size_t d;
-    int bad = 0;
-    for (d = 0; d < n; d++)
-        bad |= !(fabs(x[d]) <= DBL_MAX);
-    return !bad;
+    int l;
+    for (d = 0; d + 4 <= n; d += 4)
+        for (l = 0; l < 4; l++)
+            m[l] += x[d + l] * 0.0;
+    for (; d < n; d++)
+        m[0] += x[d] * 0.0;
+    return m[0] == 0 && m[1] == 0 && m[2] == 0 && m[3] == 0;
 }
 
 /* Velocities, accelerations, displacements, and the vector
@@ -456,11 +460,23 @@ static void springs(wr_stretch *s)
     }
 }
 
+/* Whether a block of WORK_BLOCK dofs carries a load: a sum of magnitudes
+ * in four lanes (it vectorises), positive if any is not zero. */
+#define WORK_BLOCK 16
+static int loaded_block(const double *restrict p0, const double *restrict p1)
+{
+    double m[4] = {0, 0, 0, 0};
+    int d, l;
+    for (d = 0; d < WORK_BLOCK; d += 4)
+        for (l = 0; l < 4; l++)
+            m[l] += fabs(p0[d + l]) + fabs(p1[d + l]);
+    return (m[0] + m[1]) + (m[2] + m[3]) > 0;
+}
+
 /* The loads' work over the step, sum_d (p0 + p1)_d du_d / 2 in the order
  * of the dofs.  The loads are zero on all but a few dofs: a block of
  * them adds zeros (which leave the sum as it is), so only blocks with a
  * load are summed. */
-#define WORK_BLOCK 16
 static double load_work(const double *restrict p0, const double *restrict p1,
                         const double *restrict du, size_t n)
 {
@@ -468,10 +484,7 @@ static double load_work(const double *restrict p0, const double *restrict p1,
     size_t d0, d;
     for (d0 = 0; d0 < n; d0 += WORK_BLOCK) {
         size_t d1 = d0 + WORK_BLOCK < n ? d0 + WORK_BLOCK : n;
-        int any = 0;
-        for (d = d0; d < d1; d++)
-            any |= p0[d] != 0 || p1[d] != 0;
-        if (any)
+        if (d1 - d0 < WORK_BLOCK || loaded_block(p0 + d0, p1 + d0))
             for (d = d0; d < d1; d++)
                 work += 0.5 * (p0[d] + p1[d]) * du[d];
     }
