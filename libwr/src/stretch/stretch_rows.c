@@ -225,37 +225,24 @@ static void node_run(const double *restrict cx, int m, const double *restrict xa
                      const double *restrict xb, double *restrict y, const double *restrict z)
 {
     const double *P = cx, *R = cx + NODE_REC;
-    int t, a;
+    int t, a, k;
     for (t = 0; t < m; t++, P = R, R += NODE_REC, xa += 2, xb += 2, y += 2) {
-        double s0[2], s1[2];
-        for (a = 0; a < 2; a++) {
-            s0[a] = 0;
-            s1[a] = 0;
+        double s0[2] = {0, 0}, s1[2] = {0, 0};
+        for (k = 0; k < 2; k++) { /* K on xa, then M on xb */
+            const double *v = k ? xb : xa, *Pk = P + 4 + 8 * k, *Rk = R + 8 * k;
+            for (a = 0; a < 2; a++) {
+                s0[a] += Pk[2 * a] * v[0];
+                s1[a] += Pk[2 * a + 1] * v[1];
+            }
+            for (a = 0; a < 2; a++) {
+                s0[a] += Rk[a] * v[2];
+                s1[a] += Rk[2 + a] * v[3];
+            }
+            for (a = 0; a < 2; a++) {
+                s0[a] += Rk[4 + a] * v[4];
+                s1[a] += Rk[6 + a] * v[5];
+            }
         }
-        for (a = 0; a < 2; a++)
-            s0[a] += P[4 + 2 * a] * xa[0];
-        for (a = 0; a < 2; a++)
-            s1[a] += P[4 + 2 * a + 1] * xa[1];
-        for (a = 0; a < 2; a++)
-            s0[a] += R[a] * xa[2];
-        for (a = 0; a < 2; a++)
-            s1[a] += R[2 + a] * xa[3];
-        for (a = 0; a < 2; a++)
-            s0[a] += R[4 + a] * xa[4];
-        for (a = 0; a < 2; a++)
-            s1[a] += R[6 + a] * xa[5];
-        for (a = 0; a < 2; a++)
-            s0[a] += P[12 + 2 * a] * xb[0];
-        for (a = 0; a < 2; a++)
-            s1[a] += P[12 + 2 * a + 1] * xb[1];
-        for (a = 0; a < 2; a++)
-            s0[a] += R[8 + a] * xb[2];
-        for (a = 0; a < 2; a++)
-            s1[a] += R[10 + a] * xb[3];
-        for (a = 0; a < 2; a++)
-            s0[a] += R[12 + a] * xb[4];
-        for (a = 0; a < 2; a++)
-            s1[a] += R[14 + a] * xb[5];
         for (a = 0; a < 2; a++)
             y[a] = z ? (s0[a] + s1[a]) - z[2 * t + a] : s0[a] + s1[a];
     }
