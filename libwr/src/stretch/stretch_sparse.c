@@ -137,47 +137,6 @@ void wr__csc_mul(const wr__csc *a, const double *x, double *y, int add)
     }
 }
 
-int wr__csc_side_by_side(int n, int nm, const wr__csc *const *m, wr__csc *out)
-{
-    size_t nnz = 0, q = 0;
-    int r, k, j;
-    for (k = 0; k < nm; k++)
-        if (m[k])
-            nnz += (size_t)m[k]->p[n];
-    out->n = n;
-    out->p = malloc((size_t)(n + 1) * sizeof *out->p);
-    out->i = malloc((nnz ? nnz : 1) * sizeof *out->i);
-    out->x = malloc((nnz ? nnz : 1) * sizeof *out->x);
-    if (!out->p || !out->i || !out->x)
-        return WR_ENOMEM;
-    for (r = 0; r < n; r++) {
-        out->p[r] = (int)q;
-        for (k = 0; k < nm; k++) /* symmetric: row r is column r */
-            for (j = m[k] ? m[k]->p[r] : 0; m[k] && j < m[k]->p[r + 1]; j++) {
-                out->i[q] = k * n + m[k]->i[j];
-                out->x[q++] = m[k]->x[j];
-            }
-    }
-    out->p[n] = (int)q;
-    return WR_OK;
-}
-
-void wr__rows_mul(const wr__csc *a, const double *x, double *y)
-{
-    int r, k;
-    for (r = 0; r < a->n; r++) { /* two sums: half the chain of additions */
-        double s0 = 0, s1 = 0;
-        int k1 = a->p[r + 1];
-        for (k = a->p[r]; k + 1 < k1; k += 2) {
-            s0 += a->x[k] * x[a->i[k]];
-            s1 += a->x[k + 1] * x[a->i[k + 1]];
-        }
-        if (k < k1)
-            s0 += a->x[k] * x[a->i[k]];
-        y[r] = s0 + s1;
-    }
-}
-
 struct wr__klu {
     const wr__csc *a;
     wr__band *band; /* the solves when the reordered matrix is a narrow band */
@@ -240,6 +199,17 @@ int wr__klu_solve(wr__klu *k, int nb, double *b)
         return 0;
     }
     return klu_solve(k->sym, k->num, k->a->n, nb, b, &k->common) ? 0 : -1;
+}
+
+int wr__klu_solve_to(wr__klu *k, const double *b, double *x)
+{
+    if (k->band) {
+        wr__band_solve_to(k->band, b, x);
+        return 0;
+    }
+    if (x != b)
+        memcpy(x, b, (size_t)k->a->n * sizeof *x);
+    return wr__klu_solve(k, 1, x);
 }
 
 size_t wr__klu_nnz(const wr__klu *k)
