@@ -4,7 +4,7 @@ process and the pool's workers, which are the forkserver's children), the
 load average before and after (a shared machine is slower), the page's
 size and the report's own per-section lines (wall and main-process CPU).
 
-    .venv/bin/python bench/bench_report.py [--quick] [--out DIR] [--workers N] [--tasks]
+    .venv/bin/python bench/bench_report.py [--quick] [--out DIR] [--workers N] [--tasks [--timeline]]
 
 --tasks also prints the CPU time of the pool's tasks by kind (the report
 run in a process of this script, its executor wrapped to time each task):
@@ -97,7 +97,7 @@ def _inner(out, quick, workers, log):
     print(f"main process CPU {time.process_time():.1f} s", file=sys.stderr)
 
 
-def _task_summary(log, main_cpu):
+def _task_summary(log, main_cpu, timeline=False):
     rows = [json.loads(line) for line in open(log)]
     by = collections.defaultdict(lambda: [0, 0.0])
     for r in rows:
@@ -109,6 +109,27 @@ def _task_summary(log, main_cpu):
     total = sum(r["cpu"] for r in rows)
     print(f"tasks {total:.1f} s + main process {main_cpu:.1f} s = {total + main_cpu:.1f} s CPU; "
           f"on 2 idle cores at least {max((total + main_cpu) / 2, main_cpu):.1f} s wall")
+    if timeline:
+        _timeline(rows)
+
+
+def _timeline(rows):
+    """Each worker's tasks in the order it ran them: start and end (s from
+    the first task's start, wall), CPU, kind; then its busy and idle wall
+    time (idle: gaps between its tasks, where it waited for work)."""
+    if not rows:
+        return
+    t0 = min(r["start"] for r in rows)
+    for pid in sorted({r["pid"] for r in rows}):
+        mine = sorted((r for r in rows if r["pid"] == pid), key=lambda r: r["start"])
+        print(f"worker {pid}:")
+        for r in mine:
+            print(f"  {r['start'] - t0:7.1f} {r['end'] - t0:7.1f}  CPU {r['cpu']:6.2f} s  "
+                  f"{r['kind'].rsplit('.', 1)[-1]}")
+        busy = sum(r["end"] - r["start"] for r in mine)
+        span = mine[-1]["end"] - t0
+        print(f"  busy {busy:.1f} s wall, CPU {sum(r['cpu'] for r in mine):.1f} s, "
+              f"idle {span - busy:.1f} s before its last task ended at {span:.1f} s")
 
 
 def main():
@@ -117,6 +138,8 @@ def main():
     ap.add_argument("--out", default="build/bench-report")
     ap.add_argument("--workers", type=int, default=None)
     ap.add_argument("--tasks", action="store_true", help="also time the pool's tasks by kind")
+    ap.add_argument("--timeline", action="store_true",
+                    help="with --tasks: also each worker's tasks in order, and its idle time")
     ap.add_argument("--inner", nargs=2, metavar=("OUT", "LOG"), help=argparse.SUPPRESS)
     ap.add_argument("--cmd", default=None,
                     help="time this command instead (e.g. another tree's report; it must write "
@@ -163,7 +186,7 @@ def main():
           f"exit {proc.returncode}")
     if a.tasks and not proc.returncode:
         m = re.search(r"main process CPU ([\d.]+) s", err)
-        _task_summary(log, float(m.group(1)) if m else seen.get(proc.pid, 0.0))
+        _task_summary(log, float(m.group(1)) if m else seen.get(proc.pid, 0.0), a.timeline)
     if proc.returncode:
         print(err[-4000:], file=sys.stderr)
     return proc.returncode

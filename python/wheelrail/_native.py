@@ -78,12 +78,32 @@ def version():
     return ffi.string(lib.wr_version()).decode()
 
 
-def receptance_pairs(x, xi, f_hz, rotation, call):
+def _same_pairs_per_group(xs, xis, n_groups):
+    """True when the sorted pairs (xs, xis) are n_groups equal runs of
+    equal length: every frequency has the same receivers and sources, the
+    same bits (so that -0.0 and 0.0 are not taken for each other)."""
+    if xs.size % n_groups:
+        return False
+    m = xs.size // n_groups
+    for a in (xs, xis):
+        rows = a.view(np.int64).reshape(n_groups, m)
+        if not (rows == rows[0]).all():
+            return False
+    return True
+
+
+def receptance_pairs(x, xi, f_hz, rotation, call, call_grid=None):
     """Broadcast x, xi (m) and f_hz (Hz) and evaluate a receptance in groups
     of equal frequency (sorted by source within a group, so that a solver
     re-uses its per-frequency and per-source set-up).  ``call(omega, xs, xis,
     out, rot)`` fills ``out`` (and ``rot`` unless it is None) for one group,
-    omega in rad/s.  Returns the complex128 array(s) of the broadcast shape."""
+    omega in rad/s.  Returns the complex128 array(s) of the broadcast shape.
+
+    ``call_grid(omegas, xs, xis, out, rot)``, if given, fills out[f * n + j]
+    for every frequency omegas[f] and pair j: used when every frequency has
+    the same pairs (a grid of frequencies at given points), one call instead
+    of one per frequency, with the same calls in the same order underneath
+    (the library's receptance loops over the frequencies as this does)."""
     xa, xia, fa = as_double_array(x, "x"), as_double_array(xi, "xi"), as_double_array(f_hz, "f_hz")
     try:
         shape = np.broadcast_shapes(xa.shape, xia.shape, fa.shape)
@@ -103,6 +123,17 @@ def receptance_pairs(x, xi, f_hz, rotation, call):
         fs = ff[order]
         starts = np.flatnonzero(np.r_[True, fs[1:] != fs[:-1]])
         ends = np.r_[starts[1:], fs.size]
+        xs, xis = xf[order], xif[order]
+        if call_grid is not None and starts.size > 1 and _same_pairs_per_group(xs, xis, starts.size):
+            m = ends[0] - starts[0]
+            o = np.empty(xf.size, dtype=np.complex128)
+            r = np.empty(xf.size, dtype=np.complex128) if rotation else None
+            call_grid(2.0 * np.pi * fs[starts], np.ascontiguousarray(xs[:m]),
+                      np.ascontiguousarray(xis[:m]), o, r)
+            out[order] = o
+            if rotation:
+                rot[order] = r
+            starts = ends = ()  # done
         for s, e in zip(starts, ends):
             idx = order[s:e]
             o = np.empty(idx.size, dtype=np.complex128)

@@ -364,7 +364,13 @@ class Track:
             check(lib.wr_periodic_receptance(p, 1, omega, xs.size, dptr(xs), dptr(xis), dptr_out(o),
                                              dptr_out(r) if r is not None else ffi.NULL), msg)
 
-        return receptance_pairs(x, xi, f_hz, rotation, call)
+        def call_grid(ws, xs, xis, o, r):
+            ws = np.ascontiguousarray(ws, dtype=np.float64)
+            check(lib.wr_periodic_receptance(p, ws.size, dptr(ws), xs.size, dptr(xs), dptr(xis),
+                                             dptr_out(o), dptr_out(r) if r is not None else ffi.NULL),
+                  msg)
+
+        return receptance_pairs(x, xi, f_hz, rotation, call, call_grid)
 
     def row_receptance(self, x, xi, f_hz, n_cells: int = 200):
         """Reference receptance by superposition of the free-rail Green's

@@ -34,6 +34,26 @@ def test_receptance_broadcasts_x_xi_and_frequency():
             assert g[i, j] == t.receptance(x[i, 0], 0.272, f[0, j])
 
 
+@pytest.mark.parametrize("rotation", [False, True])
+def test_frequency_grid_in_one_call_equals_one_call_per_frequency(rotation, monkeypatch):
+    """A grid (the same points at every frequency) goes to the library in
+    one call: the same numbers, bit for bit, as one call per frequency,
+    also for signed zeros and for frequencies whose points differ."""
+    from wheelrail import track as track_mod
+    t = wr.Track.paper(dampers=True)
+    grids = [(0.0, 0.0, np.linspace(0.0, 3000.0, 301)),
+             (np.linspace(-1, 1, 9)[:, None], 0.1, np.geomspace(10, 5000, 40)[None, :]),
+             (np.array([-0.0, 0.0, 0.3]), np.array([0.0, -0.0, 0.27]), np.linspace(-500, 2000, 7)[:, None]),
+             (np.array([0.1, 0.2, 0.3]), 0.0, np.array([10.0, 10.0, 20.0]))]  # unequal groups
+    grid = [t.receptance(x, xi, f, rotation=rotation) for x, xi, f in grids]
+    pairs = track_mod.receptance_pairs
+    monkeypatch.setattr(track_mod, "receptance_pairs", lambda *a: pairs(*a[:5]))  # no call_grid
+    for (x, xi, f), a in zip(grids, grid):
+        b = t.receptance(x, xi, f, rotation=rotation)
+        for u, v in zip(a if rotation else [a], b if rotation else [b]):
+            assert u.shape == v.shape and u.tobytes() == v.tobytes()
+
+
 def test_reciprocity_and_hermitian_symmetry():
     t = wr.Track.paper(pad="soft", bay=0.594, dampers=True)
     x, xi, f = 0.1, -0.9, np.array([37.0, 900.0, 3100.0])
