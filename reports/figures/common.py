@@ -335,10 +335,7 @@ def plotted_data(fig) -> str:
             if x.size == 0 or line.get_transform() != ax.transData:
                 continue  # reference lines (axhline, axvline) are in axes coordinates
             label = _series_name(names.get(id(line), line.get_label()), ax, count)
-            e = errs.get(id(line), [])
-            for i in range(x.size):
-                w.writerow([panel, label, xl, yl, _num(x[i]), _num(y[i]),
-                            _num(e[i]) if i < len(e) else ""])
+            _write_points(out, [panel, label, xl, yl], x, y, errs.get(id(line), []))
         for coll in ax.collections:
             if isinstance(coll, LineCollection) and coll.get_label() and not any(
                     isinstance(c, ErrorbarContainer) and coll in c.lines[2] for c in ax.containers):
@@ -352,6 +349,20 @@ def plotted_data(fig) -> str:
 
 def _num(v) -> str:
     return f"{float(v):.7g}"  # 7 digits: more than any plotted curve resolves
+
+
+def _write_points(out, fields, x, y, e):
+    """The CSV rows fields + (x[i], y[i], e[i] or "") of a curve, the bytes
+    csv.writer would write row by row: its text fields quoted once by the
+    writer (a field's quoting depends on itself only), the numbers (_num:
+    never a comma, quote or line break) joined after them."""
+    head = io.StringIO()
+    csv.writer(head, lineterminator="\n").writerow(fields)
+    prefix = head.getvalue()[:-1]
+    xs = [_num(v) for v in x.tolist()]
+    ys = [_num(v) for v in y.tolist()]
+    es = [_num(v) for v in e[:len(xs)]] + [""] * max(0, len(xs) - len(e))
+    out.write("".join(f"{prefix},{a},{b},{c}\n" for a, b, c in zip(xs, ys, es)))
 
 
 def panel_label(ax, text):

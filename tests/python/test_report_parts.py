@@ -33,6 +33,25 @@ def test_plotted_data_holds_lines_error_bars_bars_and_vertical_lines(reports):
     assert img.csv_uri.startswith("data:text/csv;charset=utf-8;base64,")
 
 
+def test_curve_rows_are_the_bytes_of_a_row_by_row_csv_writer(reports):
+    """The curves' rows are written in one piece: the same bytes as
+    csv.writer row by row, for labels that need quoting and numbers that
+    are not finite, with error bars shorter than the curve."""
+    from reports.figures import common
+    fields = ['(a) say "hi", then', "w\nline", "x, m", ""]
+    x = np.array([1.0, -0.0, np.nan, 1e-300, 123456789.0])
+    y = np.array([np.inf, -np.inf, 2.5, 1 / 3, -7.0])
+    for e in ([], [0.1, 0.2], [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]):
+        ref = io.StringIO()
+        w = csv.writer(ref, lineterminator="\n")
+        for i in range(x.size):
+            w.writerow(fields + [common._num(x[i]), common._num(y[i]),
+                                 common._num(e[i]) if i < len(e) else ""])
+        out = io.StringIO()
+        common._write_points(out, fields, x, y, e)
+        assert out.getvalue() == ref.getvalue()
+
+
 def test_large_figure_data_is_offered_gzip_compressed(reports):
     import base64
     import gzip
