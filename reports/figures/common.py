@@ -230,22 +230,70 @@ def _tight_boxes_once():
         martist._get_tightbbox_for_layout_only = orig
 
 
+@contextlib.contextmanager
+def _ticks_once():
+    """Within the block, each axis computes its ticks (locator, formatter,
+    tick positions and labels) once per view interval and axes box: laying
+    out and drawing ask for them again and again (for each sibling's label
+    position, the title's, every bounding box), about a third of a
+    figure's time.  The ticks are matplotlib's own (Axis._update_ticks),
+    recomputed whenever the limits or the axes' place change, so the PNG is
+    the same."""
+    from matplotlib import axis as maxis
+    orig = getattr(maxis.Axis, "_update_ticks", None)
+    if orig is None:  # another matplotlib: compute as it does
+        yield
+        return
+    memo = {}
+
+    def once(axis):
+        ax = axis.axes
+        key = (id(axis), tuple(axis.get_view_interval()), tuple(ax.bbox.bounds), ax.figure.dpi,
+               id(axis.get_major_locator()), id(axis.get_minor_locator()),
+               id(axis.get_major_formatter()), id(axis.get_minor_formatter()))
+        if key not in memo:
+            memo[key] = (axis, orig(axis))  # the axis kept: its id stays its own
+        return memo[key][1]
+    maxis.Axis._update_ticks = once
+    try:
+        yield
+    finally:
+        maxis.Axis._update_ticks = orig
+
+
 def render_png(fig) -> str:
     """The PNG data URI of a figure (reproducible bytes: no Software tag,
     the page's palette); runs in a worker process or in this one."""
-    buf = io.BytesIO()
     # savefig would lay out during a whole draw with rendering disabled, then
     # draw again: the layout engine run alone sets the same subplot
     # parameters (it measures on the same Agg renderer at the same dpi) and
     # saves that extra draw, about a fifth of a figure's time
     engine = fig.get_layout_engine()
-    if engine is not None:
-        with _tight_boxes_once():
-            engine.execute(fig)
-        fig.set_layout_engine("none")
-    fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
+    with _ticks_once():
+        if engine is not None:
+            with _tight_boxes_once():
+                engine.execute(fig)
+            fig.set_layout_engine("none")
+        rgb = _drawn_rgb(fig)
     plt.close(fig)
-    return "data:image/png;base64," + base64.b64encode(_palette_png(buf.getvalue())).decode("ascii")
+    return "data:image/png;base64," + base64.b64encode(_palette_png(rgb)).decode("ascii")
+
+
+def _drawn_rgb(fig):
+    """The figure drawn by Agg at DPI as a PIL RGB image: the pixels
+    savefig(format="png") would encode (the same draw at the figure's dpi
+    and face colour), taken from the canvas instead of through a PNG that
+    _palette_png would decode again (a quarter of a figure's time)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image as PILImage
+    if fig.dpi != DPI:  # drawn at another dpi: savefig's own path
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
+        return PILImage.open(io.BytesIO(buf.getvalue())).convert("RGB")
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    w, h = canvas.get_width_height(physical=True)
+    return PILImage.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB")
 
 
 def png_uri(fig) -> Image:
@@ -268,9 +316,9 @@ def png_uri(fig) -> Image:
 PALETTE = 128
 
 
-def _palette_png(png: bytes) -> bytes:
+def _palette_png(im) -> bytes:
+    """The RGB image `im` as a PNG of PALETTE colours."""
     from PIL import Image as PILImage
-    im = PILImage.open(io.BytesIO(png)).convert("RGB")
     q = im.quantize(colors=PALETTE, method=PILImage.Quantize.MEDIANCUT, dither=PILImage.Dither.NONE)
     out = io.BytesIO()
     q.save(out, format="PNG", optimize=True)
