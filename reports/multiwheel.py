@@ -175,10 +175,30 @@ def linear_bands(ctx, data, config, attr, centres, vehicle=None):
     return ctx.cache[key]
 
 
+class SampledOnce:
+    """A wr.Roughness whose profiles are sampled once per (x0, n, step):
+    the section's four tracks run the same vehicles at one step, so they
+    meet the same profiles, and sampling one costs about a run.  The
+    arrays are those of Roughness.sample (the same call); everything else
+    is the roughness's own."""
+
+    def __init__(self, rough):
+        self._rough, self._memo = rough, {}
+
+    def sample(self, x0, n, *step):
+        key = (float(x0), int(n), *(float(v) for v in step))
+        if key not in self._memo:
+            self._memo[key] = self._rough.sample(x0, n, *step)
+        return self._memo[key].copy()  # the caller's own, as Roughness.sample gives
+
+    def __getattr__(self, name):
+        return getattr(self._rough, name)
+
+
 def roughness(ctx):
     """The section's roughness (seed settings.seed), built once."""
     if "multiwheel-roughness" not in ctx.cache:
-        ctx.cache["multiwheel-roughness"] = wr.Roughness.paper(seed=ctx.settings.seed)
+        ctx.cache["multiwheel-roughness"] = SampledOnce(wr.Roughness.paper(seed=ctx.settings.seed))
     return ctx.cache["multiwheel-roughness"]
 
 

@@ -141,3 +141,20 @@ def test_settings_toml_round_trips(reports):
         assert d["window"] == "hann" and d["step"] == s.step
         assert "segment" not in d  # None: a comment line
     assert len(FULL.seeds) >= 8
+
+
+def test_multiwheel_roughness_is_sampled_once_with_the_same_numbers(reports):
+    """The section's roughness gives Roughness.sample's arrays (bit for bit),
+    each call its own copy, and the rest of the roughness (its PSD)."""
+    import wheelrail as wr
+    from reports.multiwheel import SampledOnce
+    rough = wr.Roughness.paper(seed=3)
+    once = SampledOnce(rough)
+    a = once.sample(0.0, 500, 0.004)
+    assert a.tobytes() == rough.sample(0.0, 500, 0.004).tobytes()
+    a[:] = 0.0  # the caller's copy: the next call is untouched
+    assert once.sample(0.0, 500, 0.004).tobytes() == rough.sample(0.0, 500, 0.004).tobytes()
+    assert once.sample(0.0, 501, 0.004).size == 501
+    om = np.array([1.0, 10.0])
+    assert np.array_equal(once.psd(om), rough.psd(om))
+    assert not hasattr(once, "for_wheel")  # a rail profile, not a wheel's defect
