@@ -124,25 +124,21 @@ def receptance_pairs(x, xi, f_hz, rotation, call, call_grid=None):
         starts = np.flatnonzero(np.r_[True, fs[1:] != fs[:-1]])
         ends = np.r_[starts[1:], fs.size]
         xs, xis = xf[order], xif[order]
-        if call_grid is not None and starts.size > 1 and _same_pairs_per_group(xs, xis, starts.size):
-            m = ends[0] - starts[0]
-            o = np.empty(xf.size, dtype=np.complex128)
-            r = np.empty(xf.size, dtype=np.complex128) if rotation else None
-            call_grid(2.0 * np.pi * fs[starts], np.ascontiguousarray(xs[:m]),
-                      np.ascontiguousarray(xis[:m]), o, r)
-            out[order] = o
-            if rotation:
-                rot[order] = r
-            starts = ends = ()  # done
-        for s, e in zip(starts, ends):
-            idx = order[s:e]
+
+        def fill(idx, evaluate):
             o = np.empty(idx.size, dtype=np.complex128)
             r = np.empty(idx.size, dtype=np.complex128) if rotation else None
-            call(2.0 * np.pi * fs[s], np.ascontiguousarray(xf[idx]), np.ascontiguousarray(xif[idx]),
-                 o, r)
+            evaluate(o, r)
             out[idx] = o
             if rotation:
                 rot[idx] = r
+
+        if call_grid is not None and starts.size > 1 and _same_pairs_per_group(xs, xis, starts.size):
+            m = ends[0]
+            fill(order, lambda o, r: call_grid(2.0 * np.pi * fs[starts], xs[:m], xis[:m], o, r))
+        else:
+            for s, e in zip(starts, ends):
+                fill(order[s:e], lambda o, r: call(2.0 * np.pi * fs[s], xs[s:e], xis[s:e], o, r))
     if rotation:
         return out.reshape(shape), rot.reshape(shape)
     return out.reshape(shape)

@@ -359,16 +359,18 @@ class Track:
         msg = lambda: ffi.string(lib.wr_periodic_errmsg(p)).decode()
         omega = ffi.new("double[1]")
 
-        def call(w, xs, xis, o, r):
+        def solve(n_omega, omegas, xs, xis, o, r):
+            check(lib.wr_periodic_receptance(p, n_omega, omegas, xs.size, dptr(xs), dptr(xis),
+                                             dptr_out(o), dptr_out(r) if r is not None else ffi.NULL),
+                  msg)
+
+        def call(w, xs, xis, o, r):  # one frequency: the many single calls of a peak search
             omega[0] = w
-            check(lib.wr_periodic_receptance(p, 1, omega, xs.size, dptr(xs), dptr(xis), dptr_out(o),
-                                             dptr_out(r) if r is not None else ffi.NULL), msg)
+            solve(1, omega, xs, xis, o, r)
 
         def call_grid(ws, xs, xis, o, r):
             ws = np.ascontiguousarray(ws, dtype=np.float64)
-            check(lib.wr_periodic_receptance(p, ws.size, dptr(ws), xs.size, dptr(xs), dptr(xis),
-                                             dptr_out(o), dptr_out(r) if r is not None else ffi.NULL),
-                  msg)
+            solve(ws.size, dptr(ws), xs, xis, o, r)
 
         return receptance_pairs(x, xi, f_hz, rotation, call, call_grid)
 
