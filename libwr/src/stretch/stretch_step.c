@@ -336,12 +336,6 @@ RAIL_INLINE void rail_group_body(const st_branch *b, int nb, const double *du, d
     }
 }
 
-static void rail_group(const st_branch *b, int nb, const double *du, double *q, double *acc,
-                       int len)
-{
-    rail_group_body(b, nb, du, q, acc, len);
-}
-
 #ifdef RAIL_AVX2
 __attribute__((target("avx2"))) static void rail_group_avx2(const st_branch *b, int nb,
                                                             const double *du, double *q,
@@ -372,7 +366,7 @@ static void rail_branches(wr_stretch *s)
             continue;
         }
 #endif
-        rail_group(b, nb, s->du + lo, q, acc, len);
+        rail_group_body(b, nb, s->du + lo, q, acc, len);
     }
 }
 
