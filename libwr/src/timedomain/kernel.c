@@ -129,14 +129,13 @@ static void task_waves(void *ctx, int w, int nw)
         double om = omega_of(b, b->f0 + (size_t)i);
         int st = wr__periodic_bloch_at(b->solvers[w], om, (size_t)b->P, b->pos,
                                        b->R + (size_t)i * b->P, b->S + (size_t)i * b->P, b->lam[i]);
-        if (!st)
-            frequency_weights(b, i, om);
         if (st) {
             /* stop here: a later success on this solver would clear its
              * message, which create reports */
             b->status[w] = st;
             break;
         }
+        frequency_weights(b, i, om);
     }
 }
 

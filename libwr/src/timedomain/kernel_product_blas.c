@@ -71,11 +71,12 @@ static void task_blas(void *ctx, int w, int nw)
 void wr__product_blas(int threads, const wr__product *pr)
 {
     blas_job job;
+    int bw;
     if (pr->rows < 1 || pr->ncol < 1 || pr->inner < 1)
         return;
     job.pr = pr;
-    threads = wr__queue_init(&job.queue, (pr->ncol + block_width(pr->ncol) - 1) / block_width(pr->ncol),
-                             threads);
+    bw = block_width(pr->ncol);
+    threads = wr__queue_init(&job.queue, (pr->ncol + bw - 1) / bw, threads);
     wr__parallel(threads, task_blas, &job);
     wr__queue_destroy(&job.queue);
 }
