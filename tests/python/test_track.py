@@ -45,8 +45,19 @@ def test_frequency_grid_in_one_call_equals_one_call_per_frequency(rotation, monk
              (np.linspace(-1, 1, 9)[:, None], 0.1, np.geomspace(10, 5000, 40)[None, :]),
              (np.array([-0.0, 0.0, 0.3]), np.array([0.0, -0.0, 0.27]), np.linspace(-500, 2000, 7)[:, None]),
              (np.array([0.1, 0.2, 0.3]), 0.0, np.array([10.0, 10.0, 20.0]))]  # unequal groups
-    grid = [t.receptance(x, xi, f, rotation=rotation) for x, xi, f in grids]
-    pairs = track_mod.receptance_pairs
+    pairs, used = track_mod.receptance_pairs, []
+
+    def spy(x, xi, f, rot, call, call_grid):  # which runs take the one-call path
+        def grid_call(*a):
+            used.append(len(grid))
+            return call_grid(*a)
+        return pairs(x, xi, f, rot, call, grid_call)
+
+    monkeypatch.setattr(track_mod, "receptance_pairs", spy)
+    grid = []
+    for x, xi, f in grids:
+        grid.append(t.receptance(x, xi, f, rotation=rotation))
+    assert used == [0, 1, 2]  # the grids, not the unequal groups
     monkeypatch.setattr(track_mod, "receptance_pairs", lambda *a: pairs(*a[:5]))  # no call_grid
     for (x, xi, f), a in zip(grids, grid):
         b = t.receptance(x, xi, f, rotation=rotation)
