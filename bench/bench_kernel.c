@@ -269,34 +269,38 @@ int main(void)
          * DGEMMs alternate, REPS rounds, the best of each (a disturbed
          * DGEMM alone would flatter the ratio); CPU time first: on a
          * shared machine the wall time also counts other jobs. */
-        if (gemm_make(&g, P, inner, ncol) == 0)
-            for (rep = 0; rep < REPS; rep++) {
-                double ws, wc;
-                wr_kernel_destroy(k1);
-                wr_kernel_destroy(k2);
-                k1 = build(t, 15000, 1, 1, &ws, &wc);
-                s1 = fmin(s1, ws);
-                c1 = fmin(c1, wc);
-                g1 = fmin(g1, dgemm_once(&g, 1, &wc));
-                gc1 = fmin(gc1, wc);
-                k2 = build(t, 15000, 2, 1, &ws, &wc);
-                s2 = fmin(s2, ws);
-                c2 = fmin(c2, wc);
-                g2 = fmin(g2, dgemm_once(&g, 2, &wc));
-                gc2 = fmin(gc2, wc);
-            }
+        int ok = gemm_make(&g, P, inner, ncol) == 0;
+        for (rep = 0; ok && rep < REPS; rep++) {
+            double ws, wc;
+            wr_kernel_destroy(k1);
+            wr_kernel_destroy(k2);
+            k1 = build(t, 15000, 1, 1, &ws, &wc);
+            s1 = fmin(s1, ws);
+            c1 = fmin(c1, wc);
+            g1 = fmin(g1, dgemm_once(&g, 1, &wc));
+            gc1 = fmin(gc1, wc);
+            k2 = build(t, 15000, 2, 1, &ws, &wc);
+            s2 = fmin(s2, ws);
+            c2 = fmin(c2, wc);
+            g2 = fmin(g2, dgemm_once(&g, 2, &wc));
+            gc2 = fmin(gc2, wc);
+        }
         free(g.a);
         free(g.b);
         free(g.c);
-        printf("build time, f_max 15 kHz (best of %d, alternating with the DGEMMs): %.3f s on 1 "
-               "thread, %.3f s on 2 threads\n", REPS, s1, s2);
-        printf("same-size DGEMM (%d x %d x %d, serial BLAS (BLIS) per thread, best of %d): %.3f s "
-               "on 1 thread, %.3f s on 2\n", P, inner, ncol, REPS, g1, g2);
-        printf("kernel build / DGEMM in CPU time: %.2f on 1 thread (build %.3f s, DGEMM %.3f s), "
-               "%.2f on 2 threads (%.3f s, %.3f s; target <= 1.5)\n", c1 / gc1, c1, gc1, c2 / gc2,
-               c2, gc2);
-        printf("  in wall time: %.2f on 1 thread, %.2f on 2 threads (counts other jobs' share of the "
-               "cores)\n", s1 / g1, s2 / g2);
+        printf("build time, f_max 15 kHz (best of %d%s): %.3f s on 1 thread, %.3f s on 2 "
+               "threads\n", ok ? REPS + 1 : 1, ok ? ", alternating with the DGEMMs" : "", s1, s2);
+        if (!ok) {
+            printf("same-size DGEMM: out of memory for its operands (the ratio not measured)\n");
+        } else {
+            printf("same-size DGEMM (%d x %d x %d, serial BLAS (BLIS) per thread, best of %d): "
+                   "%.3f s on 1 thread, %.3f s on 2\n", P, inner, ncol, REPS, g1, g2);
+            printf("kernel build / DGEMM in CPU time: %.2f on 1 thread (build %.3f s, DGEMM "
+                   "%.3f s), %.2f on 2 threads (%.3f s, %.3f s; target <= 1.5)\n", c1 / gc1, c1,
+                   gc1, c2 / gc2, c2, gc2);
+            printf("  in wall time: %.2f on 1 thread, %.2f on 2 threads (counts other jobs' share "
+                   "of the cores)\n", s1 / g1, s2 / g2);
+        }
     }
 #else
     printf("build time, f_max 15 kHz: %.3f s on 1 thread, %.3f s on 2 threads\n", s1, s2);
