@@ -209,24 +209,19 @@ static void solve_4(const wr__band *b, const double *in, double *out)
     }
 }
 
-void wr__band_solve(wr__band *b, int nb, double *rhs)
-{
-    int j;
-    for (j = 0; j < nb; j++) {
-        double *r = rhs + (size_t)j * (size_t)b->n;
-        if (b->w == 4)
-            solve_4(b, r, r);
-        else
-            solve_any(b, r, r);
-    }
-}
-
 void wr__band_solve_to(wr__band *b, const double *rhs, double *x)
 {
     if (b->w == 4)
         solve_4(b, rhs, x);
     else
         solve_any(b, rhs, x);
+}
+
+void wr__band_solve(wr__band *b, int nb, double *rhs)
+{
+    int j;
+    for (j = 0; j < nb; j++)
+        wr__band_solve_to(b, rhs + (size_t)j * (size_t)b->n, rhs + (size_t)j * (size_t)b->n);
 }
 
 int wr__band_width(const wr__band *b) { return b->w; }
