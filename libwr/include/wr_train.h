@@ -220,9 +220,35 @@ typedef struct wr_kernel_set_config {
                          self ones included, from the causal time function
                          g_c(t) = H(t) (g(t) - g(-t)), see "Causal tables"
                          (a legacy option) */
+    int cross_precision; /* a wr_cross_precision: how a stepper stores and
+                         streams the cross tables (i != j); see "Cross-table
+                         precision" */
 } wr_kernel_set_config;
 
-/** tolerance = 1e-6, causal = 0. */
+/* Cross-table precision.  A stepper on several wheels streams its tables
+ * from memory at every step (see "Cost"): the fewer bytes per entry, the
+ * faster it steps.  The self tables always stay in double (one wheel's
+ * physics; N = 1 never reads a cross table), the sums are always in
+ * double, and the set's own tables (wr_kernel_set_table, the statics, the
+ * step limit, the passivity scan) stay in double: the precision is that of
+ * the stepper's copy of the cross rows only.
+ *   WR_CROSS_SINGLE (default): float, 6e-8 relative per entry.
+ *   WR_CROSS_DOUBLE: the tables as built (the reference; 2x the bytes).
+ *   WR_CROSS_INT16: each row scaled by its largest |entry| / 32767 and
+ *     rounded to 16-bit integers: half the bytes of float, an error per
+ *     entry of at most 1.5e-5 of its row's peak.
+ * Measured on four wheels (two bogies, 60 m/s, 2 mm, 0.1 s, the paper's
+ * stiff and soft tracks, smooth and rough; tools/train_precision.c), the
+ * largest change of a contact force against WR_CROSS_DOUBLE, relative to
+ * the static load: see docs/model.md ("Cross-table precision"); both are
+ * far below the tables' own accuracy (7e-4 of the peak entry). */
+typedef enum wr_cross_precision {
+    WR_CROSS_SINGLE = 0,
+    WR_CROSS_DOUBLE = 1,
+    WR_CROSS_INT16 = 2
+} wr_cross_precision;
+
+/** tolerance = 1e-6, causal = 0, cross_precision = WR_CROSS_SINGLE. */
 WR_API void wr_kernel_set_config_init(wr_kernel_set_config *cfg);
 
 typedef struct wr_kernel_set wr_kernel_set;
@@ -266,6 +292,10 @@ WR_API double wr_kernel_set_offset(const wr_kernel_set *set, int i);
  *  or bad indices.  Valid until wr_kernel_set_destroy. */
 WR_API const double *wr_kernel_set_table(const wr_kernel_set *set, int i, int j, int *lag_first,
                                          int *lags);
+
+/** The cross_precision the set was made with (WR_CROSS_SINGLE for a set
+ *  from wr_kernel_set_from_tables and for NULL). */
+WR_API int wr_kernel_set_cross_precision(const wr_kernel_set *set);
 
 /** Bytes held by all tables. */
 WR_API size_t wr_kernel_set_bytes(const wr_kernel_set *set);

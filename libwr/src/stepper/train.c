@@ -20,9 +20,13 @@ static void free_tables(train_tables *tb, int N)
             if (tb->owner[i]) {
                 free(tb->krev[i]);
                 free(tb->krevf[i]);
+                free(tb->krevh[i]);
+                free(tb->hscale[i]);
             }
     free(tb->krev);
     free(tb->krevf);
+    free(tb->krevh);
+    free(tb->hscale);
     free(tb->shift);
     free(tb->owner);
     free(tb->k2);
@@ -136,7 +140,8 @@ static int allocate(wr_train *t)
     train_tables *tb = &t->tab;
     train_work *w = &t->ws;
     int ok = ALLOC(tb->k2, N * N) && ALLOC(tb->cnt, N * N) && ALLOC(tb->krev, N * N) &&
-             ALLOC(tb->krevf, N * N) && ALLOC(tb->shift, N * N) && ALLOC(tb->owner, N * N) &&
+             ALLOC(tb->krevf, N * N) && ALLOC(tb->krevh, N * N) && ALLOC(tb->hscale, N * N) &&
+             ALLOC(tb->shift, N * N) && ALLOC(tb->owner, N * N) &&
              ALLOC(tb->k0, (size_t)t->P * N * N);
     ok = ok && ALLOC(t->hist.ring, 2 * t->hist.Lr * N) &&
          ALLOC(t->hist.pend, (size_t)N * t->hist.blk * t->P);
@@ -176,6 +181,8 @@ static int share_rows(wr_train *t, const wr_kernel_set *set, int ij, const doubl
         if (found) {
             tb->krev[ij] = tb->krev[ab];
             tb->krevf[ij] = tb->krevf[ab];
+            tb->krevh[ij] = tb->krevh[ab];
+            tb->hscale[ij] = tb->hscale[ab];
             tb->shift[ij] = (int)((tb->shift[ab] + sh) % t->P);
             return 1;
         }
@@ -183,14 +190,39 @@ static int share_rows(wr_train *t, const wr_kernel_set *set, int ij, const doubl
     return 0;
 }
 
-/* Pair ij's reversed history lags k2 .. k1 (self pairs in double, cross
- * pairs in single precision). */
-static int reverse_rows(wr_train *t, int ij, const double *T, int f, int L)
+/* Pair ij's cross rows as scaled 16-bit integers: each phase row by its
+ * largest |entry| / 32767, rounded to nearest (error <= scale / 2). */
+static int int16_rows(wr_train *t, int ij, const double *T, int f, int L)
 {
     train_tables *tb = &t->tab;
     int c = tb->cnt[ij], k2 = tb->k2[ij], p, tt;
+    if (!(tb->krevh[ij] = malloc(((size_t)t->P * c + 1) * sizeof(int16_t))) ||
+        !(tb->hscale[ij] = malloc(((size_t)t->P + 1) * sizeof(double))))
+        return WR_ENOMEM;
+    for (p = 0; p < t->P; p++) {
+        const double *row = T + (size_t)p * L + (k2 - f);
+        double peak = 0, sc;
+        for (tt = 0; tt < c; tt++)
+            peak = fmax(peak, fabs(row[-tt]));
+        sc = peak / 32767.0;
+        tb->hscale[ij][p] = sc;
+        for (tt = 0; tt < c; tt++)
+            tb->krevh[ij][(size_t)p * c + tt] = (int16_t)(sc > 0 ? lround(row[-tt] / sc) : 0);
+    }
+    return WR_OK;
+}
+
+/* Pair ij's reversed history lags k2 .. k1 (self pairs in double, cross
+ * pairs in the set's cross_precision). */
+static int reverse_rows(wr_train *t, const wr_kernel_set *set, int ij, const double *T, int f,
+                        int L)
+{
+    train_tables *tb = &t->tab;
+    int c = tb->cnt[ij], k2 = tb->k2[ij], p, tt, prec = wr_kernel_set_cross_precision(set);
     tb->owner[ij] = 1;
-    if (ij / t->N == ij % t->N) {
+    if (ij / t->N != ij % t->N && prec == WR_CROSS_INT16)
+        return int16_rows(t, ij, T, f, L);
+    if (ij / t->N == ij % t->N || prec == WR_CROSS_DOUBLE) {
         if (!(tb->krev[ij] = malloc(((size_t)t->P * c + 1) * sizeof(double))))
             return WR_ENOMEM;
         for (p = 0; p < t->P; p++)
@@ -225,7 +257,7 @@ static int copy_tables(wr_train *t, const wr_kernel_set *set)
             t->tab.k2[ij] = t->tab.cnt[ij] = 0;
             continue;
         }
-        if (!share_rows(t, set, ij, T, f, L) && reverse_rows(t, ij, T, f, L))
+        if (!share_rows(t, set, ij, T, f, L) && reverse_rows(t, set, ij, T, f, L))
             return WR_ENOMEM;
     }
     return WR_OK;

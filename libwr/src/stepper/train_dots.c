@@ -1,7 +1,8 @@
 /* train_dots.c — the several-wheel history sums' inner product: up to two
  * table rows against up to four windows of one wheel's past forces in one
- * pass, so that each row entry loaded (and widened from single precision)
- * serves up to four products and each force up to two.  A plain C path,
+ * pass, so that each row entry loaded (and widened from single precision
+ * or 16-bit integers, as the set's cross_precision chose) serves up to
+ * four products and each force up to two.  A plain C path,
  * and on x86-64 an AVX2/FMA one chosen at run time; the two agree to
  * rounding (the order of the sums differs), each is deterministic.  The
  * single-wheel stepper never comes here (its sums stay bit-identical). */
@@ -22,12 +23,20 @@
 #define STREAM_AHEAD 128
 
 /* sum_e row[e] win[e] with eight partial sums (vectorises without FMA or
- * reassociation on any target). */
+ * reassociation on any target); a 16-bit row's sum times its scale. */
 static double plain_dot(const train_row *r, const double *w, int m)
 {
     double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     int e = 0, l;
-    if (r->f) {
+    if (r->h) {
+        for (; e + 8 <= m; e += 8)
+            for (l = 0; l < 8; l++)
+                acc[l] += (double)r->h[e + l] * w[e + l];
+        for (; e < m; e++)
+            acc[0] += (double)r->h[e] * w[e];
+        return r->scale * (((acc[0] + acc[1]) + (acc[2] + acc[3])) +
+                           ((acc[4] + acc[5]) + (acc[6] + acc[7])));
+    } else if (r->f) {
         for (; e + 8 <= m; e += 8)
             for (l = 0; l < 8; l++)
                 acc[l] += (double)r->f[e + l] * w[e + l];
@@ -44,17 +53,32 @@ static double plain_dot(const train_row *r, const double *w, int m)
 }
 
 #ifdef TRAIN_DOTS_AVX2
-/* Four entries of a row from e, widened to double. */
+/* A row's kind: 0 double, 1 single, 2 16-bit integers. */
+static int row_kind(const train_row *r) { return r->h ? 2 : r->f ? 1 : 0; }
+
+/* Four entries of a row of kind k from e, widened to double (exactly). */
 __attribute__((target("avx2,fma"), always_inline)) static inline __m256d
-row4(const train_row *r, int single, int e)
+row4(const train_row *r, int k, int e)
 {
-    return single ? _mm256_cvtps_pd(_mm_loadu_ps(r->f + e)) : _mm256_loadu_pd(r->d + e);
+    if (k == 2)
+        return _mm256_cvtepi32_pd(_mm_cvtepi16_epi32(_mm_loadl_epi64((const __m128i *)(r->h + e))));
+    return k == 1 ? _mm256_cvtps_pd(_mm_loadu_ps(r->f + e)) : _mm256_loadu_pd(r->d + e);
 }
 
-/* R rows (single precision: s0, s1) against W windows, U groups of four
- * entries per iteration (R W U independent FMA chains); constant R, W, U,
- * s0, s1 after inlining, so the accumulators live in registers; nta: the
- * rows are read once (STREAM_AHEAD). */
+static const char *row_at(const train_row *r, int e)
+{
+    return r->h ? (const char *)(r->h + e) : r->f ? (const char *)(r->f + e) : (const char *)(r->d + e);
+}
+
+static double entry(const train_row *r, int e)
+{
+    return r->h ? (double)r->h[e] : r->f ? (double)r->f[e] : r->d[e];
+}
+
+/* R rows (kinds s0, s1) against W windows, U groups of four entries per
+ * iteration (R W U independent FMA chains); constant R, W, U, s0, s1 after
+ * inlining, so the accumulators live in registers; nta: the rows are read
+ * once (STREAM_AHEAD). */
 __attribute__((target("avx2,fma"), always_inline)) static inline void
 dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *win, int W, int U,
             int m, double *out, int nta)
@@ -68,11 +92,8 @@ dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *w
                 acc[r][v][u] = _mm256_setzero_pd();
     for (; e + 4 * U <= m; e += 4 * U) {
         if (nta)
-            for (r = 0; r < R; r++) {
-                const char *ahead = rows[r].f ? (const char *)(rows[r].f + e + STREAM_AHEAD)
-                                              : (const char *)(rows[r].d + e + STREAM_AHEAD);
-                _mm_prefetch(ahead, _MM_HINT_NTA);
-            }
+            for (r = 0; r < R; r++)
+                _mm_prefetch(row_at(&rows[r], e + STREAM_AHEAD), _MM_HINT_NTA);
         for (u = 0; u < U; u++) {
             __m256d a0 = row4(&rows[0], s0, e + 4 * u), a1 = R > 1 ? row4(&rows[1], s1, e + 4 * u) : a0;
             for (v = 0; v < W; v++) {
@@ -92,8 +113,11 @@ dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *w
                 s = _mm256_add_pd(s, acc[r][v][u]);
             _mm256_storeu_pd(lane, s);
             for (k = e; k < m; k++)
-                tail += (rows[r].f ? (double)rows[r].f[k] : rows[r].d[k]) * win[v][k];
-            out[r * 4 + v] += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + tail;
+                tail += entry(&rows[r], k) * win[v][k];
+            if (rows[r].h)
+                out[r * 4 + v] += rows[r].scale * (((lane[0] + lane[1]) + (lane[2] + lane[3])) + tail);
+            else
+                out[r * 4 + v] += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + tail;
         }
 }
 
@@ -107,32 +131,52 @@ dots_avx2_k(const train_row *rows, int R, int s0, int s1, const double *const *w
     default: dots_avx2_k(rows, R, s0, s1, win, 4, R == 1 ? 2 : 1, m, out, nta); break;      \
     }
 
+/* Two rows, the first of kind a. */
+#define DOTS_R2(a)          \
+    {                       \
+        if (s1 == 2)        \
+            DOTS_W(2, a, 2) \
+        else if (s1 == 1)   \
+            DOTS_W(2, a, 1) \
+        else                \
+            DOTS_W(2, a, 0) \
+    }
+
 __attribute__((target("avx2,fma"))) static void dots_avx2(const train_row *rows, int R,
                                                           const double *const *win, int W, int m,
                                                           double *out, int nta)
 {
-    int s0 = rows[0].f != NULL, s1 = R > 1 && rows[1].f != NULL;
+    int s0 = row_kind(&rows[0]), s1 = R > 1 ? row_kind(&rows[1]) : 0;
     if (R == 1) {
-        if (s0)
+        if (s0 == 2)
+            DOTS_W(1, 2, 0)
+        else if (s0 == 1)
             DOTS_W(1, 1, 0)
         else
             DOTS_W(1, 0, 0)
-    } else if (s0 && s1)
-        DOTS_W(2, 1, 1)
-    else if (s0)
-        DOTS_W(2, 1, 0)
-    else if (s1)
-        DOTS_W(2, 0, 1)
+    } else if (s0 == 2)
+        DOTS_R2(2)
+    else if (s0 == 1)
+        DOTS_R2(1)
     else
-        DOTS_W(2, 0, 0)
+        DOTS_R2(0)
 }
+#undef DOTS_R2
 #undef DOTS_W
 #endif
+
+void wr__train_dots_plain(const train_row *rows, int R, const double *const *win, int W, int m,
+                          double *out)
+{
+    int r, v;
+    for (r = 0; r < R; r++)
+        for (v = 0; v < W; v++)
+            out[r * 4 + v] += plain_dot(&rows[r], win[v], m);
+}
 
 static void dots(const train_row *rows, int R, const double *const *win, int W, int m,
                  double *out, int nta)
 {
-    int r, v;
 #ifdef TRAIN_DOTS_AVX2
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
         dots_avx2(rows, R, win, W, m, out, nta);
@@ -140,9 +184,7 @@ static void dots(const train_row *rows, int R, const double *const *win, int W, 
     }
 #endif
     (void)nta;
-    for (r = 0; r < R; r++)
-        for (v = 0; v < W; v++)
-            out[r * 4 + v] += plain_dot(&rows[r], win[v], m);
+    wr__train_dots_plain(rows, R, win, W, m, out);
 }
 
 void wr__train_dots(const train_row *rows, int R, const double *const *win, int W, int m,

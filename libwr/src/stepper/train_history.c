@@ -132,10 +132,12 @@ static void batch_sums(wr_train *t, int p, const int *is, int R, int j)
     const double *ring = t->hist.ring + (size_t)j * 2 * Lr + (Lr - (size_t)t->tab.k2[ij]);
     train_row rows[2], seg[2];
     for (r = 0; r < R; r++) {
-        int ab = is[r] * N + j;
-        size_t row = (size_t)((p + t->tab.shift[ab]) % P) * c;
-        rows[r].d = t->tab.krevf[ab] ? NULL : t->tab.krev[ab] + row;
+        int ab = is[r] * N + j, pr = (p + t->tab.shift[ab]) % P;
+        size_t row = (size_t)pr * c;
+        rows[r].d = t->tab.krev[ab] ? t->tab.krev[ab] + row : NULL;
         rows[r].f = t->tab.krevf[ab] ? t->tab.krevf[ab] + row : NULL;
+        rows[r].h = t->tab.krevh[ab] ? t->tab.krevh[ab] + row : NULL;
+        rows[r].scale = t->tab.krevh[ab] ? t->tab.hscale[ab][pr] : 1.0;
     }
     for (g = 0; g < nw; g += 4) { /* visits g .. g + 3 */
         const double *win[4];
@@ -153,6 +155,8 @@ static void batch_sums(wr_train *t, int p, const int *is, int R, int j)
             for (r = 0; r < R; r++) {
                 seg[r].d = rows[r].d ? rows[r].d + from : NULL;
                 seg[r].f = rows[r].f ? rows[r].f + from : NULL;
+                seg[r].h = rows[r].h ? rows[r].h + from : NULL;
+                seg[r].scale = rows[r].scale;
             }
             for (v = 0; v < w; v++)
                 ws[v] = win[v] + from;

@@ -6,6 +6,8 @@
 #ifndef WR_TRAIN_INTERNAL_H
 #define WR_TRAIN_INTERNAL_H
 
+#include <stdint.h>
+
 #include "stepper/train.h"
 
 
@@ -16,7 +18,11 @@ typedef struct train_tables {
                            whose tables are row shifts of one another */
     float **krevf;      /* [N*N] the same for the cross pairs (i != j), in single
                            precision: half the bytes streamed per step, and
-                           6e-8 relative per entry, far below the lag cut */
+                           6e-8 relative per entry, far below the lag cut;
+                           NULL unless the set's cross_precision is WR_CROSS_SINGLE */
+    int16_t **krevh;    /* [N*N] the same as 16-bit integers (WR_CROSS_INT16): entry
+                           krevh[row][e] * hscale[p] of phase row p */
+    double **hscale;    /* [N*N] [P] each phase row's scale: its largest |entry| / 32767 */
     int *shift, *owner; /* [N*N] row shift, 1 if the pair owns its krev */
     double *k0;         /* [P][N][N] lag-0 coefficients */
 } train_tables;
@@ -56,11 +62,13 @@ struct wr_train {
     train_work ws;
 };
 
-/* One row of a history table from its first entry used: double or single
- * precision (the other NULL). */
+/* One row of a history table from its first entry used: double, single
+ * precision or scaled 16-bit integers (exactly one of d, f, h not NULL). */
 typedef struct train_row {
     const double *d;
     const float *f;
+    const int16_t *h;
+    double scale;       /* entry e is h[e] * scale (h only) */
 } train_row;
 
 /* out[r * 4 + v] += sum_{e < m} row_r[e] win_v[e] for R <= 2 rows and
@@ -70,6 +78,10 @@ void wr__train_dots(const train_row *rows, int R, const double *const *win, int 
  * ahead without displacing what the cycle reads again (train_dots.c). */
 void wr__train_dots_once(const train_row *rows, int R, const double *const *win, int W, int m,
                          double *out);
+
+/* The plain C path of wr__train_dots whatever the processor (tests). */
+void wr__train_dots_plain(const train_row *rows, int R, const double *const *win, int W, int m,
+                          double *out);
 
 /* Root of delta + BC delta^{3/2} = A in (0, A], A > 0 (train_contact.c). */
 int wr__hertz_root(double A, double BC, double guess, double *delta);

@@ -48,6 +48,7 @@ struct wr_kernel_set {
     int *first, *lags; /* [N*N] lag ranges */
     double **tab;    /* [N*N] tables [P][lags] */
     size_t bytes;
+    int cross_precision; /* a wr_cross_precision: the stepper's copy of the cross rows */
 };
 
 void wr_kernel_set_config_init(wr_kernel_set_config *cfg)
@@ -55,6 +56,7 @@ void wr_kernel_set_config_init(wr_kernel_set_config *cfg)
     if (cfg) {
         cfg->tolerance = 1e-6;
         cfg->causal = 0;
+        cfg->cross_precision = WR_CROSS_SINGLE;
     }
 }
 
@@ -681,6 +683,11 @@ static int check_set_config(wr_kernel_set_config *sc, const wr_kernel_set_config
         return wr__err(err, WR_EINVAL, "causal = %d: must be 0 or 1", sc->causal);
     if (!wr__finite(sc->tolerance) || sc->tolerance < 0 || sc->tolerance > 1e-2)
         return wr__err(err, WR_EINVAL, "tolerance = %g: must be in [0, 1e-2]", sc->tolerance);
+    if (sc->cross_precision != WR_CROSS_SINGLE && sc->cross_precision != WR_CROSS_DOUBLE &&
+        sc->cross_precision != WR_CROSS_INT16)
+        return wr__err(err, WR_EINVAL, "cross_precision = %d: must be WR_CROSS_SINGLE (%d), "
+                       "WR_CROSS_DOUBLE (%d) or WR_CROSS_INT16 (%d)", sc->cross_precision,
+                       WR_CROSS_SINGLE, WR_CROSS_DOUBLE, WR_CROSS_INT16);
     if (wheels < 1 || wheels > 256 || !offsets) {
         check_offsets(wheels, offsets, 1.0, NULL, err);
         return WR_EINVAL;
@@ -892,6 +899,7 @@ wr_kernel_set *wr_kernel_set_create(const wr_track *track, const wr_kernel_confi
     if (check_set_config(&sc, set_cfg, wheels, offsets, err) ||
         !(s = set_alloc(wheels, offsets, err)))
         return NULL;
+    s->cross_precision = sc.cross_precision;
     if ((st = base_kernel(s, track, kernel_cfg, offsets, &kc, err)))
         goto fail;
     if (!sc.causal) {
@@ -1050,5 +1058,10 @@ const double *wr_kernel_set_table(const wr_kernel_set *set, int i, int j, int *l
 }
 
 size_t wr_kernel_set_bytes(const wr_kernel_set *set) { return set ? set->bytes : 0; }
+
+int wr_kernel_set_cross_precision(const wr_kernel_set *set)
+{
+    return set ? set->cross_precision : WR_CROSS_SINGLE;
+}
 
 const wr_kernel *wr_kernel_set_kernel(const wr_kernel_set *set) { return set ? set->base : NULL; }
