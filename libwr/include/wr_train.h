@@ -509,6 +509,12 @@ WR_API int wr_train_passivity(const wr_train *t, wr_passivity *out);
 WR_API size_t wr_train_steps(const wr_train *t);
 WR_API size_t wr_train_lost_steps(const wr_train *t, int i);
 
+/** Bytes of the history tables the stepper reads at its steps (its copies:
+ *  self rows in double, cross rows in the set's cross_precision, one copy
+ *  per group of pairs whose tables are row shifts of one another); 0 for
+ *  NULL. */
+WR_API size_t wr_train_table_bytes(const wr_train *t);
+
 /** The vehicle's state after the last step: x[n] (m, rad) and v[n]
  *  (m/s, rad/s), each may be NULL.  @return WR_OK or WR_EINVAL. */
 WR_API int wr_train_vehicle_state(const wr_train *t, double *x, double *v);

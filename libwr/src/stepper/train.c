@@ -191,7 +191,13 @@ static int share_rows(wr_train *t, const wr_kernel_set *set, int ij, const doubl
 }
 
 /* Pair ij's cross rows as scaled 16-bit integers: each phase row by its
- * largest |entry| / 32767, rounded to nearest (error <= scale / 2). */
+ * largest |entry| / 32766, rounded with error feedback along the lags
+ * (each entry's rounding error carried into the next one, |carry| <=
+ * 1/2): the errors e_k = c_(k-1) - c_k telescope, so a sum over the row
+ * against forces Q(n - k) is off by sum_k c_k (Q(n-k-1) - Q(n-k)) scale,
+ * bounded by the forces' change per step, not by their size.  Plain
+ * rounding (error up to 1/2 per entry, uncorrelated) moved the forces of
+ * the four-wheel bench by 2.4e-4 of the load. */
 static int int16_rows(wr_train *t, int ij, const double *T, int f, int L)
 {
     train_tables *tb = &t->tab;
@@ -201,13 +207,17 @@ static int int16_rows(wr_train *t, int ij, const double *T, int f, int L)
         return WR_ENOMEM;
     for (p = 0; p < t->P; p++) {
         const double *row = T + (size_t)p * L + (k2 - f);
-        double peak = 0, sc;
+        double peak = 0, sc, carry = 0;
         for (tt = 0; tt < c; tt++)
             peak = fmax(peak, fabs(row[-tt]));
-        sc = peak / 32767.0;
+        sc = peak / 32766.0;
         tb->hscale[ij][p] = sc;
-        for (tt = 0; tt < c; tt++)
-            tb->krevh[ij][(size_t)p * c + tt] = (int16_t)(sc > 0 ? lround(row[-tt] / sc) : 0);
+        for (tt = 0; tt < c; tt++) {
+            double x = sc > 0 ? row[-tt] / sc + carry : 0.0; /* |x| <= 32766.5 */
+            long q = lround(x);
+            carry = x - (double)q;
+            tb->krevh[ij][(size_t)p * c + tt] = (int16_t)q;
+        }
     }
     return WR_OK;
 }
@@ -427,6 +437,23 @@ int wr_train_passivity(const wr_train *t, wr_passivity *out)
 const char *wr_train_errmsg(const wr_train *t) { return t ? t->errmsg : ""; }
 int wr_train_wheels(const wr_train *t) { return t ? t->N : 0; }
 size_t wr_train_steps(const wr_train *t) { return t ? t->steps : 0; }
+
+size_t wr_train_table_bytes(const wr_train *t)
+{
+    size_t b = 0;
+    int ij;
+    if (!t)
+        return 0;
+    for (ij = 0; ij < t->N * t->N; ij++) {
+        size_t e = (size_t)t->P * (size_t)t->tab.cnt[ij];
+        if (!t->tab.owner[ij])
+            continue;
+        b += t->tab.krev[ij] ? e * sizeof(double) : 0;
+        b += t->tab.krevf[ij] ? e * sizeof(float) : 0;
+        b += t->tab.krevh[ij] ? e * sizeof(int16_t) + (size_t)t->P * sizeof(double) : 0;
+    }
+    return b;
+}
 size_t wr_train_lost_steps(const wr_train *t, int i)
 {
     return (t && i >= 0 && i < t->N) ? t->lost[i] : 0;
