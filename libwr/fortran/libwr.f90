@@ -68,6 +68,7 @@ module libwr
   integer(c_int), parameter :: WR_PAD_STIFF = 0, WR_PAD_SOFT = 1
   ! enum wr_start
   integer(c_int), parameter :: WR_START_STATIC = 0, WR_START_REST = 1
+  integer(c_int), parameter :: WR_CROSS_SINGLE = 0, WR_CROSS_DOUBLE = 1, WR_CROSS_INT16 = 2
   ! wr_source.h: enum wr_source_kind, wr_flat_shape, wr_interp_method, wr_source_side,
   ! wr_source_role, wr_source_rolled (the table holds more kinds than the enum)
   integer(c_int), parameter :: WR_SOURCE_FLAT = 0, WR_SOURCE_JOINT = 1, WR_SOURCE_STEP = 2, &
@@ -145,6 +146,7 @@ module libwr
   type, bind(c) :: wr_kernel_set_config
     real(c_double) :: tolerance
     integer(c_int) :: causal
+    integer(c_int) :: cross_precision
   end type wr_kernel_set_config
 
   type, bind(c) :: wr_vehicle_config
@@ -1128,6 +1130,12 @@ module libwr
       type(c_ptr) :: wr_kernel_set_table
     end function wr_kernel_set_table
 
+    function wr_kernel_set_cross_precision(set) bind(c, name="wr_kernel_set_cross_precision")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: set
+      integer(c_int) :: wr_kernel_set_cross_precision
+    end function wr_kernel_set_cross_precision
+
     function wr_kernel_set_bytes(set) bind(c, name="wr_kernel_set_bytes")
       import :: c_ptr, c_size_t
       type(c_ptr), value :: set
@@ -1247,6 +1255,12 @@ module libwr
       integer(c_int), value :: i
       integer(c_size_t) :: wr_train_lost_steps
     end function wr_train_lost_steps
+
+    function wr_train_table_bytes(t) bind(c, name="wr_train_table_bytes")
+      import :: c_ptr, c_size_t
+      type(c_ptr), value :: t
+      integer(c_size_t) :: wr_train_table_bytes
+    end function wr_train_table_bytes
 
     ! A(2, wheels, wheels, count) complex as (re, im) pairs, C's [count][N][N][2]
     function wr_passivity_margin(wheels, count, A, margin, err) bind(c, name="wr_passivity_margin")

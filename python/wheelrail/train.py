@@ -53,12 +53,25 @@ class KernelSet(NativeObject):
     t = 0 (wr_kernel_create's model): passive, so coupled wheels stay stable
     where the truncated tables feed energy into their loop (the soft pads
     without dampers, docs/vehicle.md); the self tables then differ from
-    wr.kernel's."""
+    wr.kernel's.
+
+    cross_precision: how a stepper on the set stores and streams the cross
+    tables (wr_train.h, "Cross-table precision"): "single" (the default;
+    forces within 1e-7 of the load of "double"'s), "double" (the tables as
+    built; twice the bytes), "int16" (each row scaled to 16-bit integers
+    with the rounding error carried along the lags: a third fewer bytes
+    than single, forces within 1e-5 of the load).  ``.table()`` and the
+    passivity scan always read the double tables."""
+
+    PRECISIONS = ("single", "double", "int16")
 
     def __init__(self, track, offsets, speed=defaults.KERNEL["speed"], step=DEFAULT_STEP,
                  memory=defaults.KERNEL["memory"], f_max=defaults.KERNEL["grid"]["f_max"],
-                 period=None, tolerance=None, causal=False, threads=None):
+                 period=None, tolerance=None, causal=False, threads=None,
+                 cross_precision="single"):
         checks.instance(track, Track, "track")
+        prec = self.PRECISIONS.index(checks.choice(cross_precision, "cross_precision",
+                                                   self.PRECISIONS))
         offs = _offsets(offsets)
         cfg = ffi.new("wr_kernel_config *")
         lib.wr_kernel_config_init(cfg)
@@ -75,6 +88,7 @@ class KernelSet(NativeObject):
         if tolerance is not None:
             scfg.tolerance = checks.number(tolerance, "tolerance", nonnegative=True)
         scfg.causal = 1 if checks.flag(causal, "causal") else 0
+        scfg.cross_precision = (lib.WR_CROSS_SINGLE, lib.WR_CROSS_DOUBLE, lib.WR_CROSS_INT16)[prec]
         # every pair may keep all lags, and the stepper copies them
         phases = math.ceil(track.bay / cfg.step)
         lags = _lags(cfg.memory, cfg.speed, cfg.step)
@@ -102,6 +116,9 @@ class KernelSet(NativeObject):
             self.offsets = tuple(float(lib.wr_kernel_set_offset(s, i))
                                  for i in range(self.n_wheels))
             self.bytes = int(lib.wr_kernel_set_bytes(s))
+            self.cross_precision = self.PRECISIONS[(lib.WR_CROSS_SINGLE, lib.WR_CROSS_DOUBLE,
+                                                    lib.WR_CROSS_INT16).index(
+                int(lib.wr_kernel_set_cross_precision(s)))]
             v_cr = float(lib.wr_kernel_critical_speed(lib.wr_kernel_set_kernel(s)))
         self.phases, self.lags, self.dt, self.step = P[0], L[0], dt[0], st[0]
         self.critical_speed = v_cr or float("nan")

@@ -98,3 +98,33 @@ def test_causal_tables_are_passive_where_the_truncated_ones_are_not():
     assert np.abs(K - k.table).max() > 1e-3 * np.abs(k.table).max()
     with pytest.raises(wr.WrValueError, match="causal"):
         KernelSet(track, [0.0], causal=1, **opts)
+
+
+def test_cross_precision_reaches_the_stepper():
+    """cross_precision (wr_train.h, "Cross-table precision"): the set keeps it,
+    its tables stay the double ones, and a bogie's contact forces stay
+    within the documented bounds of the double tables' run (single 1e-6,
+    int16 2e-5 of the static load; measured 4e-8 and 5e-6 in C).  The causal
+    twin of the paper's track: passive tables, no warning."""
+    track = wr.Track.paper(damping="causal")
+    veh = wr.Vehicle.bogie(spacing=2.5)
+    opts = dict(speed=60.0, step=0.002, memory=0.01, f_max=5000.0)
+    force, cross = {}, {}
+    for prec in KernelSet.PRECISIONS:
+        ks = KernelSet(track, veh.offsets, cross_precision=prec, **opts)
+        assert ks.cross_precision == prec
+        cross[prec] = ks.table(1, 0)[1]
+        res = wr.simulate(track, vehicle=veh, speed=60.0, roughness=wr.Roughness.paper(seed=2),
+                          length=2.0, kernel_set=ks)
+        force[prec], load = res.contact_force, res.static_loads.max()
+    np.testing.assert_array_equal(cross["single"], cross["double"])
+    np.testing.assert_array_equal(cross["int16"], cross["double"])
+    for prec, bound in (("single", 1e-6), ("int16", 2e-5)):
+        assert 0 < np.abs(force[prec] - force["double"]).max() < bound * load, prec
+    assert KernelSet(track, [0.0], **opts).cross_precision == "single"
+
+
+@pytest.mark.parametrize("bad", ["half", 16, None, "Single"])
+def test_cross_precision_refused(track, bad):
+    with pytest.raises(wr.errors.WrValueError, match="cross_precision"):
+        KernelSet(track, [0.0, 2.5], cross_precision=bad, **SMALL)

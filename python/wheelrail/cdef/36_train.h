@@ -2,7 +2,11 @@
 typedef struct wr_kernel_set_config {
     double tolerance;
     int causal;
+    int cross_precision;
 } wr_kernel_set_config;
+typedef enum wr_cross_precision {
+    WR_CROSS_SINGLE = ..., WR_CROSS_DOUBLE = ..., WR_CROSS_INT16 = ...
+} wr_cross_precision;
 void wr_kernel_set_config_init(wr_kernel_set_config *cfg);
 typedef struct wr_kernel_set wr_kernel_set;
 wr_kernel_set *wr_kernel_set_create(const wr_track *track, const wr_kernel_config *kernel_cfg,
@@ -19,6 +23,7 @@ void wr_kernel_set_size(const wr_kernel_set *set, int *phases, int *lags, double
 double wr_kernel_set_offset(const wr_kernel_set *set, int i);
 const double *wr_kernel_set_table(const wr_kernel_set *set, int i, int j, int *lag_first,
                                   int *lags);
+int wr_kernel_set_cross_precision(const wr_kernel_set *set);
 size_t wr_kernel_set_bytes(const wr_kernel_set *set);
 const wr_kernel *wr_kernel_set_kernel(const wr_kernel_set *set);
 typedef struct wr_vehicle_config {
@@ -69,6 +74,7 @@ int wr_train_run(wr_train *t, size_t n, const double *r, double *force, double *
                  double *wheel);
 size_t wr_train_steps(const wr_train *t);
 size_t wr_train_lost_steps(const wr_train *t, int i);
+size_t wr_train_table_bytes(const wr_train *t);
 int wr_train_vehicle_state(const wr_train *t, double *x, double *v);
 int wr_passivity_margin(int wheels, size_t count, const double *A, double *margin,
                         wr_error *err);
