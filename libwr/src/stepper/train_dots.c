@@ -56,12 +56,19 @@ static double plain_dot(const train_row *r, const double *w, int m)
 /* A row's kind: 0 double, 1 single, 2 16-bit integers. */
 static int row_kind(const train_row *r) { return r->h ? 2 : r->f ? 1 : 0; }
 
-/* Four entries of a row of kind k from e, widened to double (exactly). */
+/* Four entries of a row of kind k from e, widened to double (exactly).
+ * 16-bit entries: sign-extended to 64 bits and added to the bits of
+ * 1.5 * 2^52, whose last mantissa bits they become; subtracting 1.5 * 2^52
+ * leaves the entry, exactly (one shuffle instead of the two of
+ * int16 -> int32 -> double). */
 __attribute__((target("avx2,fma"), always_inline)) static inline __m256d
 row4(const train_row *r, int k, int e)
 {
-    if (k == 2)
-        return _mm256_cvtepi32_pd(_mm_cvtepi16_epi32(_mm_loadl_epi64((const __m128i *)(r->h + e))));
+    if (k == 2) {
+        __m256i q = _mm256_cvtepi16_epi64(_mm_loadl_epi64((const __m128i *)(r->h + e)));
+        q = _mm256_add_epi64(q, _mm256_set1_epi64x(0x4338000000000000LL));
+        return _mm256_sub_pd(_mm256_castsi256_pd(q), _mm256_set1_pd(6755399441055744.0));
+    }
     return k == 1 ? _mm256_cvtps_pd(_mm_loadu_ps(r->f + e)) : _mm256_loadu_pd(r->d + e);
 }
 
