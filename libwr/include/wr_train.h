@@ -50,8 +50,10 @@
  * bogies (2.5 m, centres 17.5 m) keeps all M + 1 lags (the bands of slow
  * decay carry waves over 20 m within the memory): 4 wheels hold
  * 16 x 8 P (M + 1) bytes = 110 MB; the stepper keeps one double copy of the
- * self table and one single-precision copy per distinct offset difference
- * (pairs with equal D_ij share it, rows shifted), 36 MB.  Convergence: a
+ * self table and one copy per distinct offset difference in the set's
+ * cross_precision (pairs with equal D_ij share it, rows shifted): 34 MB in
+ * single precision (the default), 62 MB in double, 21 MB in 16-bit
+ * integers (wr_train_table_bytes).  Convergence: a
  * cut moves the forces by about the tolerance times the load or less (a
  * 2.5 m bogie, soft pads with dampers, 0.05 s: tolerance 1e-3 keeps lags
  * 0..1130 of 1500 and moves the forces by 5e-4 of the load against 1e-6,
@@ -68,9 +70,10 @@
  * the stiff-pad track).  About 5 single-wheel kernels: 3.2 s on the two
  * cores when idle (8.4 s before), 5-6 s when other work shares them.
  * The pass holds every D_ij's grid sums at once, 8 P (P + M) bytes each
- * (63 MB for two bogies), besides the tables.  Stepping: ~12-16x the single wheel (N^2 history
- * sums over 16 tables, 36 MB): 0.8 s per 60 000 steps idle (1.4 s before),
- * 0.9-1.2 s busy, against 0.07 s for one wheel.  Each step reads one row
+ * (63 MB for two bogies), besides the tables.  Stepping (CPU time, 60 000
+ * steps, N^2 history sums over 16 tables): about 10x the single wheel
+ * with single-precision cross tables (0.54-0.66 s against 0.05-0.07 s),
+ * 13-14x in double, 9.5x in 16-bit integers (0.49-0.56 s).  Each step reads one row
  * of every table and a row comes back only P steps later, so the steps
  * run in cycles of a few visits per phase (train_history.c): a
  * row read at a phase's first visit of the cycle also sums, for the later
@@ -234,14 +237,22 @@ typedef struct wr_kernel_set_config {
  * the stepper's copy of the cross rows only.
  *   WR_CROSS_SINGLE (default): float, 6e-8 relative per entry.
  *   WR_CROSS_DOUBLE: the tables as built (the reference; 2x the bytes).
- *   WR_CROSS_INT16: each row scaled by its largest |entry| / 32767 and
- *     rounded to 16-bit integers: half the bytes of float, an error per
- *     entry of at most 1.5e-5 of its row's peak.
- * Measured on four wheels (two bogies, 60 m/s, 2 mm, 0.1 s, the paper's
- * stiff and soft tracks, smooth and rough; tools/train_precision.c), the
- * largest change of a contact force against WR_CROSS_DOUBLE, relative to
- * the static load: see docs/model.md ("Cross-table precision"); both are
- * far below the tables' own accuracy (7e-4 of the peak entry). */
+ *   WR_CROSS_INT16: each phase row scaled by its largest |entry| / 32766
+ *     and rounded to 16-bit integers, half the bytes of float, with the
+ *     rounding error of each entry carried into the next lag's: an entry
+ *     is off by at most 3e-5 of its row's peak, but the errors of a sum
+ *     over the row telescope (the static compliance is kept to 1.5e-5 of
+ *     the peak); plain rounding moved the forces 70x more.
+ * Measured on four wheels (two bogies of rigid wheels, 70 kN, 60 m/s,
+ * 2 mm, 0.1 s; the paper's stiff-pad track and its soft-pad track with
+ * dampers, smooth and rough; tools/train_precision.c), the largest change
+ * of a contact force against WR_CROSS_DOUBLE: single 4-5e-8 of the static
+ * load (4e-7 to 2e-6 of the dynamic part), rail displacements 2e-9 of
+ * their largest; 16-bit 3.4-5.0e-6 of the load (4e-5 to 1.5e-4 of the
+ * dynamic part), rail 2e-7.  Per entry both are far below the tables' own
+ * accuracy (7e-4 of the peak entry against a 30 kHz table), but only
+ * single stays below 1e-6 of the load in the forces: it is the default;
+ * 16-bit is the faster option (about 10 % less stepping time). */
 typedef enum wr_cross_precision {
     WR_CROSS_SINGLE = 0,
     WR_CROSS_DOUBLE = 1,

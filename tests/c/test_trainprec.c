@@ -180,8 +180,9 @@ static void passivity_verdicts(void)
             }
             r = wr_kernel_set_from_tables(2, offs, P, dt, step, first, lags, ctab, NULL);
             wr_kernel_set_passivity(r, &pr, NULL);
-            /* the rounding is 6e-8 (single) or 1.5e-5 (16-bit) of an entry,
-             * far below the margins here (above 1e-4 relative) */
+            /* the rounding is 6e-8 (single) or 3e-5 of the row's peak
+             * (16-bit) per entry, far below the margins here (above 1e-4
+             * relative) */
             wrt_check((pr.relative > WR_PASSIVITY_TOLERANCE) == (ref.relative > WR_PASSIVITY_TOLERANCE) &&
                           fabs(pr.relative - ref.relative) < 1e-3 * fabs(ref.relative),
                       "%s tables, cross rows %s: passivity margin %+.4e vs %+.4e (double), the "
