@@ -474,6 +474,7 @@ static void set_fields(void)
     static const field fs[] = {
         D(set_args, set.tolerance, "tolerance", 0, 1e-2, 0),
         N(set_args, set.causal, "causal", 0, 1),
+        N(set_args, set.cross_precision, "cross_precision", 0, 2),
         D(set_args, offset, "offset", 0.544, 0.544, 0),
     };
     set_args a;
