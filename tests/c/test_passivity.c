@@ -10,6 +10,8 @@
  *     tables (two wheels 0.6 m apart at 40 m/s) lose contact on a smooth
  *     rail within 200 steps, the legacy causal tables of the same pair do
  *     not, and a dip that makes a wheel jump is excitation, not a flag.
+ *   - the verdict of the same tables with their cross rows rounded as a
+ *     stepper stores them (single precision, 16-bit): unchanged.
  */
 #include <complex.h>
 #include <math.h>
@@ -172,8 +174,78 @@ static void kernel_sets(void)
     wr_track_destroy(t);
 }
 
+/* Table T [P][L] rounded as the stepper stores it (prec): single, or 16-bit
+ * with each row scaled and the rounding error carried along the lags (an
+ * independent copy of train.c's rule); lag 0 stays as it is (the stepper
+ * keeps it in double). */
+static void round_as_stored(double *T, int P, int L, int first, int prec)
+{
+    int p, k, k1 = first > 0 ? 0 : 1;
+    for (p = 0; p < P; p++) {
+        double *row = T + (size_t)p * L, peak = 0, carry = 0;
+        for (k = k1; k < L; k++)
+            peak = fmax(peak, fabs(row[k]));
+        for (k = L - 1; k >= k1; k--) {
+            if (prec == WR_CROSS_SINGLE) {
+                row[k] = (float)row[k];
+            } else if (peak > 0) {
+                double x = row[k] / (peak / 32766.0) + carry;
+                carry = x - (double)lround(x);
+                row[k] = (double)lround(x) * (peak / 32766.0);
+            }
+        }
+    }
+}
+
+/* The verdict (and margin) of the passivity scan on two wheels 0.6 m apart
+ * on the soft-pad track (hysteretic: not passive; causal: passive) does
+ * not change when the cross tables are rounded as a stepper stores them. */
+static void rounded_tables(void)
+{
+    wr_track *t = wrt_paper_track(WR_PAD_SOFT, 0.544, 0);
+    int causal, prec;
+    for (causal = 0; causal <= 1; causal++) {
+        wr_kernel_set *s = pair(t, 0.6, causal);
+        wr_passivity ref;
+        double offs[2] = {0.0, 0.6};
+        wr_kernel_set_passivity(s, &ref, NULL);
+        for (prec = WR_CROSS_SINGLE; prec <= WR_CROSS_INT16; prec += 2) {
+            double *tab[4], dt, step;
+            const double *ctab[4];
+            int first[4], lags[4], P, ij;
+            wr_kernel_set *r;
+            wr_passivity pr = {NAN, NAN, NAN, NAN};
+            wr_kernel_set_size(s, &P, NULL, &dt, &step);
+            for (ij = 0; ij < 4; ij++) {
+                const double *T = wr_kernel_set_table(s, ij / 2, ij % 2, &first[ij], &lags[ij]);
+                tab[ij] = malloc(sizeof(double) * (size_t)P * lags[ij] + 1);
+                memcpy(tab[ij], T, sizeof(double) * (size_t)P * lags[ij]);
+                if (ij == 1 || ij == 2)
+                    round_as_stored(tab[ij], P, lags[ij], first[ij], prec);
+                ctab[ij] = tab[ij];
+            }
+            r = wr_kernel_set_from_tables(2, offs, P, dt, step, first, lags, ctab, NULL);
+            wr_kernel_set_passivity(r, &pr, NULL);
+            /* the rounding is 6e-8 (single) or 3e-5 of the row's peak
+             * (16-bit) per entry, far below the margins here (above 1e-4
+             * relative) */
+            wrt_check((pr.relative > WR_PASSIVITY_TOLERANCE) == (ref.relative > WR_PASSIVITY_TOLERANCE) &&
+                          fabs(pr.relative - ref.relative) < 1e-3 * fabs(ref.relative),
+                      "%s tables, cross rows %s: passivity margin %+.4e vs %+.4e (double), the "
+                      "same verdict", causal ? "causal" : "hysteretic",
+                      prec == WR_CROSS_SINGLE ? "single" : "16-bit", pr.relative, ref.relative);
+            wr_kernel_set_destroy(r);
+            for (ij = 0; ij < 4; ij++)
+                free(tab[ij]);
+        }
+        wr_kernel_set_destroy(s);
+    }
+    wr_track_destroy(t);
+}
+
 void wrt_suite_passivity(void)
 {
     matrices();
     kernel_sets();
+    rounded_tables();
 }

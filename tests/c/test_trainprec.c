@@ -5,7 +5,6 @@
  * verdict of tables rounded as the stepper stores them, and the refused
  * values.  Reduced kernel (8 kHz, 0.02 s memory) to stay fast. */
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -118,85 +117,6 @@ static void against_double(void)
     wr_track_destroy(t);
 }
 
-/* Table T [P][L] rounded as the stepper stores it (prec): single, or 16-bit
- * with each row scaled and the rounding error carried along the lags (an
- * independent copy of train.c's rule); lag 0 stays as it is (the stepper
- * keeps it in double). */
-static void round_as_stored(double *T, int P, int L, int first, int prec)
-{
-    int p, k, k1 = first > 0 ? 0 : 1;
-    for (p = 0; p < P; p++) {
-        double *row = T + (size_t)p * L, peak = 0, carry = 0;
-        for (k = k1; k < L; k++)
-            peak = fmax(peak, fabs(row[k]));
-        for (k = L - 1; k >= k1; k--) {
-            if (prec == WR_CROSS_SINGLE) {
-                row[k] = (float)row[k];
-            } else if (peak > 0) {
-                double x = row[k] / (peak / 32766.0) + carry;
-                carry = x - (double)lround(x);
-                row[k] = (double)lround(x) * (peak / 32766.0);
-            }
-        }
-    }
-}
-
-/* The verdict (and margin) of the passivity scan on two wheels 0.6 m apart
- * on the soft-pad track (hysteretic: not passive; causal: passive) does
- * not change when the cross tables are rounded as a stepper stores them. */
-static void passivity_verdicts(void)
-{
-    wr_track *t = wrt_paper_track(WR_PAD_SOFT, 0.544, 0);
-    int causal, prec;
-    for (causal = 0; causal <= 1; causal++) {
-        wr_kernel_config kc;
-        wr_kernel_set_config sc;
-        wr_kernel_set *s;
-        wr_passivity ref;
-        double offs[2] = {0.0, 0.6};
-        wr_kernel_config_init(&kc);
-        kc.speed = 40.0;
-        kc.step = 0.004;
-        kc.memory = 0.05;
-        kc.grid.f_max = 10000;
-        wr_kernel_set_config_init(&sc);
-        sc.causal = causal;
-        s = wr_kernel_set_create(t, &kc, 2, offs, &sc, NULL);
-        wr_kernel_set_passivity(s, &ref, NULL);
-        for (prec = WR_CROSS_SINGLE; prec <= WR_CROSS_INT16; prec += 2) {
-            double *tab[4], dt, step;
-            const double *ctab[4];
-            int first[4], lags[4], P, ij;
-            wr_kernel_set *r;
-            wr_passivity pr = {NAN, NAN, NAN, NAN};
-            wr_kernel_set_size(s, &P, NULL, &dt, &step);
-            for (ij = 0; ij < 4; ij++) {
-                const double *T = wr_kernel_set_table(s, ij / 2, ij % 2, &first[ij], &lags[ij]);
-                tab[ij] = malloc(sizeof(double) * (size_t)P * lags[ij] + 1);
-                memcpy(tab[ij], T, sizeof(double) * (size_t)P * lags[ij]);
-                if (ij == 1 || ij == 2)
-                    round_as_stored(tab[ij], P, lags[ij], first[ij], prec);
-                ctab[ij] = tab[ij];
-            }
-            r = wr_kernel_set_from_tables(2, offs, P, dt, step, first, lags, ctab, NULL);
-            wr_kernel_set_passivity(r, &pr, NULL);
-            /* the rounding is 6e-8 (single) or 3e-5 of the row's peak
-             * (16-bit) per entry, far below the margins here (above 1e-4
-             * relative) */
-            wrt_check((pr.relative > WR_PASSIVITY_TOLERANCE) == (ref.relative > WR_PASSIVITY_TOLERANCE) &&
-                          fabs(pr.relative - ref.relative) < 1e-3 * fabs(ref.relative),
-                      "%s tables, cross rows %s: passivity margin %+.4e vs %+.4e (double), the "
-                      "same verdict", causal ? "causal" : "hysteretic",
-                      prec == WR_CROSS_SINGLE ? "single" : "16-bit", pr.relative, ref.relative);
-            wr_kernel_set_destroy(r);
-            for (ij = 0; ij < 4; ij++)
-                free(tab[ij]);
-        }
-        wr_kernel_set_destroy(s);
-    }
-    wr_track_destroy(t);
-}
-
 static void refused(void)
 {
     wr_track *t = wrt_paper_track(WR_PAD_STIFF, 0.6, 0);
@@ -224,5 +144,4 @@ void wrt_suite_trainprec(void)
 {
     refused();
     against_double();
-    passivity_verdicts();
 }
