@@ -22,7 +22,7 @@ typedef struct train_tables {
                            NULL unless the set's cross_precision is WR_CROSS_SINGLE */
     int16_t **krevh;    /* [N*N] the same as 16-bit integers (WR_CROSS_INT16): entry
                            krevh[row][e] * hscale[p] of phase row p */
-    double **hscale;    /* [N*N] [P] each phase row's scale: its largest |entry| / 32767 */
+    double **hscale;    /* [N*N] [P] each phase row's scale: its largest |entry| / 32766 */
     int *shift, *owner; /* [N*N] row shift, 1 if the pair owns its krev */
     double *k0;         /* [P][N][N] lag-0 coefficients */
 } train_tables;
