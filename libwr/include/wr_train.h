@@ -72,9 +72,9 @@
  * The pass holds every D_ij's grid sums at once, 8 P (P + M) bytes each
  * (63 MB for two bogies), besides the tables.  Stepping (CPU time, 60 000
  * steps, N^2 history sums over 16 tables): about 10x the single wheel
- * with single-precision cross tables (0.54-0.66 s against 0.05-0.07 s),
- * 13-14x in double, 9.5x in 16-bit integers (0.49-0.56 s).  Each step reads one row
- * of every table and a row comes back only P steps later, so the steps
+ * with single-precision cross tables (0.54-0.70 s against 0.05-0.07 s),
+ * 13-14x in double, 8.4-9.6x in 16-bit integers (0.49-0.60 s).  Each step
+ * reads one row of every table and a row comes back only P steps later, so the steps
  * run in cycles of a few visits per phase (train_history.c): a
  * row read at a phase's first visit of the cycle also sums, for the later
  * visits, the lags whose forces are already known; a later visit reads
