@@ -12,7 +12,7 @@ WR_FFTW_LIBS := -lfftw3
 WR_FFTW_DEBS := libfftw3-dev
 # SuiteSparse KLU (LGPL-2.1-or-later; with BTF, AMD and COLAMD (BSD-3-Clause)
 # and SuiteSparse_config): the sparse finite track.  UMFPACK (GPL) is not used.
-WR_SUITESPARSE_SRC := finite/finite.c finite/finite_mesh.c finite/finite_sparse.c stretch/stretch.c stretch/stretch_mesh.c stretch/stretch_model.c stretch/stretch_sparse.c stretch/stretch_step.c stretch/stretch_gap.c stretch/stretch_vehicle.c
+WR_SUITESPARSE_SRC := finite/finite.c finite/finite_mesh.c finite/finite_sparse.c stretch/stretch.c stretch/stretch_mesh.c stretch/stretch_model.c stretch/stretch_sparse.c stretch/stretch_step.c stretch/stretch_gap.c stretch/stretch_vehicle.c stretch/stretch_nearfield.c stretch/stretch_kink.c
 WR_SUITESPARSE_LIBS := -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig
 WR_SUITESPARSE_CFLAGS := -I/usr/include/suitesparse
 WR_SUITESPARSE_DEBS := libsuitesparse-dev

@@ -119,7 +119,7 @@ int main(int argc, char **argv)
             ld[0] += e * cos(ph);
             ld[1] += e * sin(ph);
         }
-        printf("%s rail, element %.4g m, step %.3g mm: RMS difference %.4f of the dynamic part "
+        printf("%s rail, element %.4g m, step %.3g mm: RMS difference %.5f of the dynamic part "
                "(%.1f N RMS); within 2 elements of a sleeper %.4f, elsewhere %.4f",
                rough == 2 ? "one-line" : rough ? "rough" : "smooth", h, STEP * 1e3 / sub,
                sqrt(dif / dyn), sqrt(dyn / (k1 - k0)), sqrt(near / dyn),

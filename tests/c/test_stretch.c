@@ -38,7 +38,7 @@ static void statics(void)
     wr_finite *f;
     wr_error e;
     double x[9], w[9], g[18], rail[80], m1[80], pad[40], bal[40], err_w = 0, err_f = 0;
-    double Q0, kp, kb, xn[4], wt[4], gsum[9], ws[3], wq;
+    double Q0, kp, kb, xn[4], wt[4], gsum[9], ws[3], wq, G0, x0s = 0.0;
     size_t i, na;
     int k;
     causal_track(&tc);
@@ -74,15 +74,44 @@ static void statics(void)
             m1[2 * i] += wt[k] * r2[2 * i];
         }
     }
+    /* and the kink over the sleeper under it (docs/stretch.md): the four
+     * nodes straddle the sleeper at x = 0, so its pad carries the offset
+     * c Q0, c = (|x0| - sum_k N_k |x_k|) / (2 kappa G S), a force pair
+     * G = k_pad c Q0 on the rail node (down) and the sleeper (up); with the
+     * sleeper's static balance that is the rail force G kb / (kp + kb) at
+     * x = 0 and the sleeper lifted by G / (kp + kb) */
+    kp = buf[0].param[0];
+    kb = buf[0].param[3];
+    {
+        const wr_rail *rl = &sc.layout.rail;
+        double c = 0, Fs, r1[80], r2[80], g0[18];
+        for (k = 0; k < 4; k++)
+            c -= wt[k] * fabs(xn[k]);
+        c /= 2.0 * rl->kappa * rl->G * rl->area;
+        G0 = kp * c * Q0;
+        Fs = G0 * kb / (kp + kb);
+        wr_finite_solve(f, 1, &x0s, 9, x, g0, NULL);
+        wr_finite_attachment_response(f, x0s, r1, r2, NULL);
+        for (i = 0; i < 9; i++)
+            gsum[i] += Fs / Q0 * g0[2 * i];
+        for (i = 0; i < 40; i++) {
+            rail[2 * i] += Fs / Q0 * r1[2 * i];
+            m1[2 * i] += Fs / Q0 * r2[2 * i];
+        }
+    }
     for (i = 0; i < 9; i++)
         err_w = fmax(err_w, fabs(w[i] - Q0 * gsum[i]) / (Q0 * gsum[4]));
     na = wr_stretch_support_count(s);
     wr_stretch_support_values(s, WR_STRETCH_SPRING0_FORCE, 40, pad);
     wr_stretch_support_values(s, WR_STRETCH_SPRING1_FORCE, 40, bal);
-    kp = buf[0].param[0];
-    kb = buf[0].param[3];
     for (i = 0; i < na; i++) {
+        wr_attachment at;
         double want_p = Q0 * kp * (rail[2 * i] - m1[2 * i]), want_b = Q0 * kb * m1[2 * i];
+        wr_finite_get_attachment(f, i, &at);
+        if (fabs(at.x) < 1e-9) { /* the sleeper under the wheel, lifted */
+            want_p -= G0 * kb / (kp + kb);
+            want_b -= G0 * kb / (kp + kb);
+        }
         err_f = fmax(err_f, fmax(fabs(pad[i] - want_p), fabs(bal[i] - want_b)) / Q0);
     }
     printf("# statics: deflection line %.3g of the peak, support forces %.3g of Q0\n", err_w,

@@ -9,10 +9,12 @@
  * t = 0): the two methods' static starts differ (the kernel's wheel has
  * rolled for its whole memory, the stretch's stood still), and that
  * difference decays slowly through the twin's creep branches, into the
- * window.  The stretch converges to the kernel solution at first order in
- * the element length: the wheel's force spread over four nodes averages
- * the rail's slope jump at each sleeper, whose dynamic part the static
- * correction cannot restore (docs/stretch.md, "Convergence"). */
+ * window.  With the support's kink read from its dynamic force and the
+ * static correction's support part acting below the rail-on-pad resonance
+ * (docs/stretch.md, "Convergence"), the element is no longer what limits
+ * the stretch here: 2 cm and 1 cm elements are both at the floor of the
+ * 2 mm step, about 1 % of the dynamic part (docs/stretch_validation.md,
+ * section 5). */
 #include <stdlib.h>
 
 #include "wr.h"
@@ -104,15 +106,16 @@ void wrt_suite_stretch_periodic(void)
         e2 = relative(Q2, Qk + 1, k0, k1);
         printf("# %s rail: contact force against the kernel method, elements 2 cm %.4f, "
                "1 cm %.4f of the dynamic part\n", rough ? "rough" : "smooth", e1, e2);
-        /* first order: halving the elements halves the difference (within 25 %);
-         * 1 % of the dynamic part needs about 3 mm elements (smooth) and 6 mm
-         * (rough): measured 1.67 % and 1.14 % at 5 mm, too slow for a test */
-        wrt_check(e2 < 0.625 * e1 && e2 > 0.375 * e1,
-                  "%s rail: first-order convergence to the kernel method (%.4f -> %.4f)",
+        /* measured 1.14 % and 1.08 % (smooth), 1.07 % and 1.06 % (rough) at
+         * 2 and 1 cm; before the kink and the split correction the error was
+         * first order in the element (5.9 % and 3.0 % smooth).  What is left
+         * is the step's (0.7 % at 1 cm with four stretch steps per 2 mm), so
+         * within 1.5 % at both sizes, and the finer no worse */
+        wrt_check(e1 < 0.015 && e2 < 0.015,
+                  "%s rail: 2 cm and 1 cm elements within 1.5 %% of the dynamic part (%.4f, "
+                  "%.4f)", rough ? "rough" : "smooth", e1, e2);
+        wrt_check(e2 < e1 + 0.001, "%s rail: 1 cm no worse than 2 cm (%.4f -> %.4f)",
                   rough ? "rough" : "smooth", e1, e2);
-        wrt_check(e2 < (rough ? 0.02 : 0.04),
-                  "%s rail: 1 cm elements within %s of the dynamic part (%.4f)",
-                  rough ? "rough" : "smooth", rough ? "2 %" : "4 %", e2);
     }
     wr_kernel_destroy(K);
     wr_track_destroy(t);

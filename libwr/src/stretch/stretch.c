@@ -203,8 +203,13 @@ void wr_stretch_destroy(wr_stretch *s)
     wr__rows_free(&s->MK);
     for (g = 0; g < ST_MAX_RAILS; g++)
         wr__csc_free(&s->Kg[g]);
-    for (j = 0; j < WR_STRETCH_MAX_WHEELS; j++)
+    for (j = 0; j < WR_STRETCH_MAX_WHEELS; j++) {
         free(s->w[j].cols);
+        free(s->w[j].kcb); /* kcbs is its second half */
+    }
+    free(s->node_spr);
+    free(s->kx);
+    free(s->touched);
     free(s->att);
     free(s->xn);
     free(s->el_rail);

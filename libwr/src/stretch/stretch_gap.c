@@ -194,6 +194,7 @@ static double correction_change(wr_stretch *s, const st_wheel *w, double x)
             y[g] += P[j] * col[d[j]];
             z[g] += Sp[j] * col[d[j]];
         }
+        z[g] += wr__stretch_kink_static_on(s, w, col); /* the spread's with the kink's */
         for (h = 0; h < no; h++)
             A[g * no + h] = (g == h ? 1.0 / s->gap[o[g]].k : 0.0) -
                             s->gap_static[(size_t)o[h] * n + (size_t)s->gap[o[g]].dof];
@@ -242,8 +243,11 @@ int wr__stretch_gap_start(wr_stretch *s, int loaded, wr_error *err)
         return st;
     for (j = 0; j < s->nw; j++) { /* the wheels' rail with the ballasts' static state */
         st_wheel *w = &s->w[j];
-        w->dc += correction_change(s, w, w->p.x0);
-        w->w = w->dc * w->Q;
+        if (s->ql_on)
+            w->dr += correction_change(s, w, w->p.x0);
+        else
+            w->dc += correction_change(s, w, w->p.x0);
+        w->w = (w->dc + w->dr) * w->Q + wr__stretch_kink_read(s, w);
         for (g = 0; g < 4; g++)
             w->w += w->N[g] * s->u[2 * (w->n0 + (size_t)g)];
         w->z = w->w + w->delta;
@@ -253,7 +257,7 @@ int wr__stretch_gap_start(wr_stretch *s, int loaded, wr_error *err)
 
 /* The step's constants: sleeper displacements with the ballast forces of
  * t_n kept (the predictor), F0, and the wheel - sleeper compliances. */
-static void step_setup(wr_stretch *s, double B[][WR_STRETCH_MAX_WHEELS])
+static void step_setup(wr_stretch *s, double *A, double B[][WR_STRETCH_MAX_WHEELS])
 {
     size_t n = (size_t)s->n;
     int g, i, j;
@@ -270,6 +274,7 @@ static void step_setup(wr_stretch *s, double B[][WR_STRETCH_MAX_WHEELS])
             q->E[i] = 0;
             for (j = 0; j < 4; j++)
                 q->E[i] += w->N[j] * col[2 * (w->n0 + (size_t)j)];
+            q->E[i] += wr__stretch_kink_on(s, w, col);
         }
     }
     for (i = 0; i < s->nw; i++) {
@@ -277,8 +282,14 @@ static void step_setup(wr_stretch *s, double B[][WR_STRETCH_MAX_WHEELS])
         /* x exactly as wheels_setup computes it (the same element) */
         double t1 = (double)(s->steps + 1) * s->cfg.dt, x = w->p.x0 + s->cfg.speed * t1;
         double c = s->kst ? correction_change(s, w, x) : 0.0;
-        w->dc += c;
-        B[i][i] += c;
+        if (s->ql_on) { /* a support's flexibility: the rest, through ql */
+            w->dr += c;
+            B[i][i] += s->ql_b * c;
+            A[i] -= c * (s->ql_a * w->ql + s->ql_b * w->Q);
+        } else {
+            w->dc += c;
+            B[i][i] += c;
+        }
     }
 }
 
@@ -337,9 +348,12 @@ int wr__stretch_gap_contact(wr_stretch *s, const double *A, double B[][WR_STRETC
 {
     size_t n = (size_t)s->n, d;
     int it, g, bad = 0;
-    step_setup(s, B);
+    double Ag[WR_STRETCH_MAX_WHEELS];
+    for (g = 0; g < s->nw; g++)
+        Ag[g] = A[g];
+    step_setup(s, Ag, B);
     for (it = 0; it < SWEEPS_MAX; it++) {
-        double scale = 0, change = sweep_wheels(s, A, B, Q, delta, &scale, &bad);
+        double scale = 0, change = sweep_wheels(s, Ag, B, Q, delta, &scale, &bad);
         change = fmax(change, sweep_ballasts(s, Q, &scale));
         if (bad)
             break;

@@ -60,7 +60,19 @@ typedef struct st_wheel {
     double C6[36];    /* static compliance block at the six dofs near it */
     size_t c6_el;     /* the element C6 belongs to */
     int have6;
-    double dc;        /* exact static compliance minus the spread force's */
+    double dc;        /* exact static compliance minus the spread force's:
+                         the part that stays quasi-static at kilohertz
+                         (the bare rail's, stretch_nearfield.c) */
+    double dr;        /* the rest, which acts through ql */
+    double ql;        /* the contact force low-passed (N) */
+    /* the kink over a support (stretch_kink.c) */
+    int kspr;         /* the support's spring straddled now, or -1 */
+    int kk;           /* its rail node is n0 + kk */
+    double kc;        /* c(x): the kink's read-back per support force (m/N) */
+    int kcol_spr;     /* the spring kcb belongs to */
+    double *kcb;      /* [2][n]: Keff^-1 and K^-1 at that spring's lower dof */
+    double *kcbs;     /* the second of them */
+    size_t kcb_lo, kcb_hi; /* kcb's nonzeros */
 } st_wheel;
 
 struct wr_stretch {
@@ -143,6 +155,13 @@ struct wr_stretch {
     double *gap_work;       /* [n_gap^2 + 3 n_gap] scratch */
     int *gap_piv;           /* [2 n_gap] scratch */
     double vz[WR_STRETCH_MAX_WHEELS]; /* the vehicle's staged wheels */
+    int ql_on;              /* the correction split (stretch_nearfield.c) */
+    double ql_a, ql_b;      /* the wheels' ql: ql' = a ql + b (Q + Q') */
+    int kink_on;            /* the kink correction (stretch_kink.c) acts */
+    int *node_spr;          /* [n_nodes] the first spring on the node's w, or -1 */
+    double *kx;             /* the springs' shadows: [n_spr] chi, rate, force, then
+                               [n_br] their branches' */
+    unsigned char *touched; /* [n_spr] 1 once a wheel has straddled the spring */
 };
 
 /* stretch_mesh.c: the attachments of the layout (as wr_finite places them)
@@ -164,12 +183,57 @@ double wr__stretch_local_compliance(const wr_stretch *s, size_t e, double x);
 /* stretch_model.c: M, C, K, branches, the effective matrix and its
  * factorisation. */
 int wr__stretch_assemble(wr_stretch *s, wr_error *err);
+/* The static stiffness (row-major 4 x 4, dofs w, theta of nodes e, e+1)
+ * of element e. */
+void wr__stretch_element_stiffness(const wr_stretch *s, size_t e, double K[16]);
+
+/* stretch_kink.c: the rail's kink over a support that the spread force
+ * misses, read from the support's force (the step: locate, then known
+ * and cross into the contact equations, static into dc; predict into
+ * the predictor's right-hand side, add after the contact, load_commit
+ * into the next load vector; read for the wheel's rail). */
+int wr__stretch_kink_setup(wr_stretch *s);
+/* The support straddled by wheel w at x (spread weights already set):
+ * kspr, kk, kc, and the columns of a new support; 0 or -1. */
+int wr__stretch_kink_locate(wr_stretch *s, st_wheel *w, double x);
+/* c F of the step without the wheels' forces' part (goes into A). */
+double wr__stretch_kink_known(const wr_stretch *s, const st_wheel *w);
+/* What the kink adds to B[i][j]. */
+double wr__stretch_kink_cross(const wr_stretch *s, int i, int j);
+/* keff c e^T col (K_eff^-1's column col) and k c e^T col (K^-1's): the
+ * kink's part of the wheel's load vector S' = S + keff c e against a
+ * column (the ballast gaps'). */
+double wr__stretch_kink_on(const wr_stretch *s, const st_wheel *w, const double *col);
+double wr__stretch_kink_static_on(const wr_stretch *s, const st_wheel *w, const double *col);
+/* What the kink's static part takes off the static correction. */
+double wr__stretch_kink_static(const wr_stretch *s, const st_wheel *w);
+void wr__stretch_kink_predict(wr_stretch *s, double *rhs);
+void wr__stretch_kink_add(wr_stretch *s, const st_wheel *w, double Q);
+void wr__stretch_kink_load_commit(wr_stretch *s, double *p, const double *Q);
+/* The shadow force G of spring i now (after the commit): the spring's
+ * force is its law on the elongation less G. */
+double wr__stretch_kink_shadow(const wr_stretch *s, size_t i);
+/* c F now (after the commit): the wheel's rail's kink term. */
+double wr__stretch_kink_read(const wr_stretch *s, const st_wheel *w);
+/* A static start's shadow of wheel w (located) under Q, into the load p. */
+void wr__stretch_kink_start(wr_stretch *s, const st_wheel *w, double Q, double *p);
+
+/* stretch_nearfield.c: the near-field correction's static compliance
+ * P^T C P - S^T C S on the six dofs of a wheel in element e (as
+ * stretch_step.c orders them) with C the compliance of the bare rail of
+ * nodes e-2 .. e+3 clamped at its ends, into *dc; 0, or -1 without a node
+ * to clamp beyond the spread's. */
+int wr__stretch_patch_correction(const wr_stretch *s, size_t e, const double P[6],
+                                 const double Sp[6], double *dc);
+/* The low pass of the rest of the correction: ql_on, ql_a, ql_b. */
+void wr__stretch_nearfield_setup(wr_stretch *s);
 
 /* stretch_step.c: the start state (static or at rest). */
 int wr__stretch_start(wr_stretch *s, wr_error *err);
 /* Record the reported quantities in the envelopes. */
 void wr__stretch_envelope_update(wr_stretch *s);
-/* Force in spring i now (N, positive in compression). */
+/* Force in spring i now (N, positive in compression; less its kink
+ * shadow, stretch_kink.c). */
 double wr__stretch_spring_force(const wr_stretch *s, size_t i);
 
 /* stretch_gap.c: unilateral ballasts with a gap, out of Keff, their

@@ -180,6 +180,12 @@ static void element(const wr_rail *r, double L, double phi, int lumped, double K
     }
 }
 
+void wr__stretch_element_stiffness(const wr_stretch *s, size_t e, double K[16])
+{
+    double M[16];
+    element(&s->rails[s->el_rail[e]], s->xn[e + 1] - s->xn[e], s->el_phi[e], 1, K, M);
+}
+
 static int add_rail(wr_stretch *s, builder *b)
 {
     size_t e;

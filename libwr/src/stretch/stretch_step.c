@@ -27,7 +27,7 @@ double wr__stretch_spring_force(const wr_stretch *s, size_t i)
         return wr__stretch_gap_force(s, sp->gap - 1);
     for (j = 0; j < sp->nb; j++)
         f += s->bf[sp->b0 + j];
-    return f;
+    return f - wr__stretch_kink_shadow(s, i); /* its law on the elongation less the offset */
 }
 
 static double quantity(const wr_stretch *s, const st_support *p, int q)
@@ -156,10 +156,16 @@ static int static_block(wr_stretch *s, st_wheel *w, size_t e)
 
 /* The quasi-static correction of a wheel at x: the exact static compliance
  * of the point force (nodal interpolation plus the element's own) minus
- * that of the spread force the dynamics carry. */
+ * that of the spread force the dynamics carry (with the support's kink,
+ * stretch_kink.c).  Split, when the stretch has supports, into the part
+ * the bare rail around the wheel holds (dc, at once: the shear kink under
+ * the force and the element's own deflection, quasi-static up to the
+ * element's modes) and the rest (dr: the spread's sampling of the
+ * curvature of the supported rail's static deflection, which acts through
+ * the low-passed force ql; stretch_nearfield.c). */
 static int correction(wr_stretch *s, st_wheel *w, double x)
 {
-    double M[4], P[6], Sp[6], cp = 0, cs = 0;
+    double M[4], P[6], Sp[6], cp = 0, cs = 0, cf;
     size_t e = w->n0 + 1;
     int i, j;
     if (static_block(s, w, e))
@@ -182,7 +188,13 @@ static int correction(wr_stretch *s, st_wheel *w, double x)
             cp += P[i] * w->C6[6 * i + j] * P[j];
             cs += Sp[i] * w->C6[6 * i + j] * Sp[j];
         }
-    w->dc = cp - cs + wr__stretch_local_compliance(s, e, x);
+    w->dc = cp - cs + wr__stretch_local_compliance(s, e, x) + wr__stretch_kink_static(s, w);
+    w->dr = 0;
+    if (s->ql_on && !wr__stretch_patch_correction(s, e, P, Sp, &cf)) {
+        /* the bare rail's part acts at once, the rest through ql */
+        w->dr = w->dc - cf - wr__stretch_local_compliance(s, e, x);
+        w->dc -= w->dr;
+    }
     return 0;
 }
 
@@ -254,6 +266,7 @@ static void predictor_rhs(wr_stretch *s, size_t nf, const double *xf, const doub
     }
     for (i = 0; i < s->n_damp; i++)
         rhs[s->damp_dof[i]] += 2.0 * s->damp_c[i] * s->v[s->damp_dof[i]];
+    wr__stretch_kink_predict(s, rhs);
     for (j = 0; j < s->n_fixed; j++)
         rhs[s->fixed[j]] = 0;
 }
@@ -500,9 +513,11 @@ static void commit(wr_stretch *s, const double *Q, const double *delta, const do
         w->z = zhat[j] - dt * dt / (4.0 * w->p.mass) * Q[j];
         w->v += 0.5 * dt * (w->a + a1);
         w->a = a1;
+        w->ql = s->ql_a * w->ql + s->ql_b * (w->Q + Q[j]);
         w->Q = Q[j];
         w->delta = delta[j];
-        w->w = at_w(s->u, w->n0, w->N) + w->dc * Q[j];
+        w->w = at_w(s->u, w->n0, w->N) + w->dc * Q[j] + w->dr * w->ql +
+               wr__stretch_kink_read(s, w);
     }
 }
 
@@ -517,16 +532,18 @@ static int wheels_setup(wr_stretch *s, const double *r, double *A,
         st_wheel *w = &s->w[i];
         double x = w->p.x0 + s->cfg.speed * t1;
         w->n0 = wr__stretch_spread(s, x, w->n0, w->N);
-        if (columns(s, w, w->n0) || correction(s, w, x))
+        if (columns(s, w, w->n0) || wr__stretch_kink_locate(s, w, x) || correction(s, w, x))
             return -1;
         zhat[i] = w->z + dt * w->v + 0.25 * dt * dt * w->a + dt * dt / (4.0 * w->p.mass) * w->p.load;
         A[i] = zhat[i] - at_w(s->u, w->n0, w->N) - at_w(s->du, w->n0, w->N) -
-               (r ? r[i] : 0.0);
+               (r ? r[i] : 0.0) - w->dr * (s->ql_a * w->ql + s->ql_b * w->Q) -
+               wr__stretch_kink_known(s, w);
     }
     for (i = 0; i < s->nw; i++)
         for (j = 0; j < s->nw; j++)
-            B[i][j] = compliance(s, i, j) +
-                      (i == j ? dt * dt / (4.0 * s->w[i].p.mass) + s->w[i].dc : 0.0);
+            B[i][j] = compliance(s, i, j) + wr__stretch_kink_cross(s, i, j) +
+                      (i == j ? dt * dt / (4.0 * s->w[i].p.mass) + s->w[i].dc +
+                                    s->ql_b * s->w[i].dr : 0.0);
     return 0;
 }
 
@@ -561,8 +578,10 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     if (s->cfg.vehicle && wr__stretch_vehicle_correct(s, Q))
         return wr__msg(s->errmsg, WR_EINTERNAL, "the vehicle's state is not finite at step %zu",
                        s->steps + 1);
-    for (j = 0; j < s->nw; j++)
+    for (j = 0; j < s->nw; j++) {
         add_columns(s, j, Q[j]);
+        wr__stretch_kink_add(s, &s->w[j], Q[j]);
+    }
     memset(s->p1, 0, n * sizeof *s->p1);
     for (i = 0; i < nf; i++) {
         double N[4];
@@ -571,6 +590,7 @@ int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const double *xf,
     for (j = 0; j < s->nw; j++)
         load_w(s->p1, s->w[j].n0, s->w[j].N, Q[j]);
     wr__stretch_gap_load(s, s->p1);
+    wr__stretch_kink_load_commit(s, s->p1, Q);
     if (!all_finite(s->du, n))
         return wr__msg(s->errmsg, WR_EINTERNAL, "non-finite state at step %zu", s->steps + 1);
     work = load_work(s->p0, s->p1, s->du, n);
@@ -661,6 +681,7 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
     if (step_arrays(s))
         return wr__err(err, WR_ENOMEM, "out of memory for the step's %zu branch forces",
                        s->n_br);
+    wr__stretch_nearfield_setup(s);
     for (j = 0; j < s->nw; j++) {
         st_wheel *w = &s->w[j];
         w->n0 = wr__stretch_spread(s, w->p.x0, 0, w->N);
@@ -669,6 +690,8 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
             loaded = 1;
         }
     }
+    if (wr__stretch_kink_setup(s))
+        return wr__err(err, WR_ENOMEM, "out of memory for the wheels' support columns");
     if (s->nw) {
         memset(&e2, 0, sizeof e2);
         s->kst = wr__klu_create(&s->K, "static stiffness matrix (wheels)", &e2);
@@ -677,6 +700,13 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
             return wr__err(err, e2.status, "%s", e2.message);
         if (!s->scr6)
             return wr__err(err, WR_ENOMEM, "out of memory for the wheels' static solves");
+    }
+    for (j = 0; j < s->nw; j++) {
+        st_wheel *w = &s->w[j];
+        if (wr__stretch_kink_locate(s, w, w->p.x0))
+            return wr__err(err, WR_EINTERNAL, "KLU solve failed (a wheel's support columns)");
+        if (s->cfg.start == WR_START_STATIC && w->p.load > 0)
+            wr__stretch_kink_start(s, w, w->p.load, s->p0);
     }
     if (loaded) {
         memcpy(s->u, s->p0, (size_t)s->n * sizeof *s->u);
@@ -692,7 +722,8 @@ int wr__stretch_start(wr_stretch *s, wr_error *err)
         w->delta = on ? pow(w->p.load / w->p.hertz, 2.0 / 3.0) : 0.0;
         if (correction(s, w, w->p.x0))
             return wr__err(err, WR_EINTERNAL, "KLU solve failed (static start)");
-        w->w = at_w(s->u, w->n0, w->N) + w->dc * w->Q;
+        w->ql = w->Q;
+        w->w = at_w(s->u, w->n0, w->N) + (w->dc + w->dr) * w->Q + wr__stretch_kink_read(s, w);
         w->z = w->w + w->delta;
         w->v = 0;
         w->a = on ? 0.0 : w->p.load / w->p.mass;
