@@ -172,7 +172,9 @@ WR_API int wr_stretch_step(wr_stretch *s, const double *r, size_t nf, const doub
 WR_API int wr_stretch_wheel_state(const wr_stretch *s, int i, double out[3]);
 
 /** How wheel i's force is put on the rail now: downward forces
- *  weight[k] Q at the nodes x[k], k < 4 (see "Wheels").
+ *  weight[k] Q at the nodes x[k], k < 4 (see "Wheels"); while the four
+ *  nodes straddle a support its spring also carries the kink's offset
+ *  (docs/stretch.md, "How the wheel's force reaches the rail").
  *  @return WR_OK or WR_EINVAL. */
 WR_API int wr_stretch_wheel_load(const wr_stretch *s, int i, double x[4], double weight[4]);
 

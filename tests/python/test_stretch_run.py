@@ -36,11 +36,11 @@ def test_simulate_runs_a_finite_stretch_as_the_direct_model(twin):
 
 
 def test_it_agrees_with_the_periodic_kernel_method_on_a_rough_rail(twin):
-    """The periodic track is exact; the stretch converges to it at first
-    order in the element length.  Same roughness, same sleeper phase (x0 on
-    a cell boundary, one step of shift): at 1 cm elements the correlation
-    is 0.997 and the RMS difference 7 % of the dynamic force (15 % at the
-    default 6.5 cm, docs/stretch.md)."""
+    """The periodic track is exact.  Same roughness, same sleeper phase (x0
+    on a cell boundary, one step of shift): at 1 cm elements the correlation
+    is 0.997 and the RMS difference 7 % of the dynamic force (9 % at the
+    default 6.5 cm, 15 % there before the support's kink correction,
+    docs/stretch.md)."""
     track, layout = twin
     n = 2400
     r = wr.Roughness.paper(seed=1).sample(0.0, n + 1, STEP)

@@ -3,19 +3,23 @@
  * support's force F over kappa G S: near it the rail is its smooth part
  * plus F |x - x_s| / (2 kappa G S).  The spread (the cubic B-spline
  * weights N_k on the w of four nodes) reads that kink as
- * sum_k N_k |x_k - x_s|, so the wheel's rail lacks
- *     c(x) F,   c(x) = (|x - x_s| - sum_k N_k |x_k - x_s|) / (2 kappa G S)
- * (c <= 0, nonzero while the four nodes straddle the support).  The
- * support's force F is its spring's own (dashpot and Maxwell branches:
- * what it does dynamically), so the wheel reads S^T u + c F.  For the
- * coupled equations to stay symmetric the support spring sees an
- * elongation offset chi = -c Q (its force F = L[e^T u - chi]... written
- * here with chi = c Q and the law L acting on e^T u - chi): the
- * support's law applied to chi is a "shadow" force G = L[chi] on the
- * spring's two dofs, kept for every spring a wheel has crossed (it
- * relaxes through the law's branches after the wheel has gone).  The
- * static part of all this is in the static correction dc
- * (wr__stretch_kink_static), so the statics stay exact. */
+ * sum_k N_k |x_k - x_s|, so the wheel's rail lacks c(x) F,
+ *     c(x) = (|x - x_s| - sum_k N_k |x_k - x_s|) / (2 kappa G S)
+ * (c <= 0, nonzero while the four nodes straddle the support), with F
+ * the support spring's own force: its dashpot and Maxwell branches, what
+ * it does dynamically, which the static correction cannot restore.
+ *
+ * Symmetry: the wheel reads S^T u + c F with F = L[e^T u - chi], L the
+ * spring's law, e its two dofs (+1 upper, -1 lower) and chi = c Q an
+ * offset of its elongation: then the wheel's force loads the rail with
+ * S Q plus the law's force on the offset, G = L[chi], as a pair on the
+ * spring's dofs, and the step's contact compliance is
+ * S'^T Keff^-1 S' - keff c^2 with S' = S + keff c e (keff the law's force
+ * per elongation over one step).  G is kept for every spring a wheel has
+ * straddled: after the wheel has gone chi is 0 and G relaxes through the
+ * law's branches.  The static part of all this comes off the static
+ * correction dc (wr__stretch_kink_static), so the statics stay exact.
+ * One spring per support node: the first on the node's w. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
