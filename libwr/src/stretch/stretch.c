@@ -210,6 +210,7 @@ void wr_stretch_destroy(wr_stretch *s)
     free(s->node_spr);
     free(s->kx);
     free(s->touched);
+    free(s->tl);
     free(s->att);
     free(s->xn);
     free(s->el_rail);

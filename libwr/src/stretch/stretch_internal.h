@@ -58,6 +58,8 @@ typedef struct st_wheel {
     double N[4];      /* weights of the force on w of nodes n0 .. n0+3 now */
     size_t n0;        /* first node carrying the force now */
     double C6[36];    /* static compliance block at the six dofs near it */
+    double C6p[36];   /* the same of the bare rail around it (stretch_nearfield.c) */
+    int have6p;       /* 1 if C6p holds it */
     size_t c6_el;     /* the element C6 belongs to */
     int have6;
     double dc;        /* exact static compliance minus the spread force's:
@@ -159,9 +161,11 @@ struct wr_stretch {
     double ql_a, ql_b;      /* the wheels' ql: ql' = a ql + b (Q + Q') */
     int kink_on;            /* the kink correction (stretch_kink.c) acts */
     int *node_spr;          /* [n_nodes] the first spring on the node's w, or -1 */
-    double *kx;             /* the springs' shadows: [n_spr] chi, rate, force, then
-                               [n_br] their branches' */
+    double *kx;             /* the springs' shadows: [n_spr] chi, rate, force, next
+                               H, then [n_br] their branches' (stretch_kink.c) */
     unsigned char *touched; /* [n_spr] 1 once a wheel has straddled the spring */
+    int *tl;                /* those springs, in the order they were touched */
+    size_t n_tl;
 };
 
 /* stretch_mesh.c: the attachments of the layout (as wr_finite places them)
@@ -211,20 +215,22 @@ void wr__stretch_kink_predict(wr_stretch *s, double *rhs);
 void wr__stretch_kink_add(wr_stretch *s, const st_wheel *w, double Q);
 void wr__stretch_kink_load_commit(wr_stretch *s, double *p, const double *Q);
 /* The shadow force G of spring i now (after the commit): the spring's
- * force is its law on the elongation less G. */
-double wr__stretch_kink_shadow(const wr_stretch *s, size_t i);
+ * force is its law on the elongation less G (inline: every support's
+ * force is read each step for the envelopes). */
+static inline double wr__stretch_kink_shadow(const wr_stretch *s, size_t i)
+{
+    return s->kink_on && s->touched[i] ? s->kx[2 * s->n_spr + i] : 0.0;
+}
 /* c F now (after the commit): the wheel's rail's kink term. */
 double wr__stretch_kink_read(const wr_stretch *s, const st_wheel *w);
 /* A static start's shadow of wheel w (located) under Q, into the load p. */
 void wr__stretch_kink_start(wr_stretch *s, const st_wheel *w, double Q, double *p);
 
-/* stretch_nearfield.c: the near-field correction's static compliance
- * P^T C P - S^T C S on the six dofs of a wheel in element e (as
- * stretch_step.c orders them) with C the compliance of the bare rail of
- * nodes e-2 .. e+3 clamped at its ends, into *dc; 0, or -1 without a node
- * to clamp beyond the spread's. */
-int wr__stretch_patch_correction(const wr_stretch *s, size_t e, const double P[6],
-                                 const double Sp[6], double *dc);
+/* stretch_nearfield.c: the compliance block C6 at the six dofs of a
+ * wheel in element e (as stretch_step.c orders them) of the bare rail of
+ * nodes e-2 .. e+3 clamped at its ends; 0, or -1 without a node to clamp
+ * beyond the spread's. */
+int wr__stretch_patch_block(const wr_stretch *s, size_t e, double C6[36]);
 /* The low pass of the rest of the correction: ql_on, ql_a, ql_b. */
 void wr__stretch_nearfield_setup(wr_stretch *s);
 

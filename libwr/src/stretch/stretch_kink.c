@@ -26,12 +26,15 @@
 
 #include "stretch/stretch_internal.h"
 
-/* the shadow states of spring i: chi, its rate, H (before the step's
- * solve: G_{n+1} - keff chi_{n+1}; after the commit: G), the branches' */
+/* the shadow states of spring i: chi, its rate, the force (during a step
+ * H = G_{n+1} - keff chi_{n+1}; after its commit G), the next step's H,
+ * then the branches' (the layout of kx, which stretch_internal.h's
+ * wr__stretch_kink_shadow reads too) */
 #define CHI(s, i) ((s)->kx[(size_t)(i)])
 #define CHID(s, i) ((s)->kx[(s)->n_spr + (size_t)(i)])
 #define SHADOW(s, i) ((s)->kx[2 * (s)->n_spr + (size_t)(i)])
-#define BFX(s, j) ((s)->kx[3 * (s)->n_spr + (size_t)(j)])
+#define HNEXT(s, i) ((s)->kx[3 * (s)->n_spr + (size_t)(i)])
+#define BFX(s, j) ((s)->kx[4 * (s)->n_spr + (size_t)(j)])
 
 /* u[a] - u[b] of spring sp (b may be the ground). */
 static double rel(const st_spring *sp, const double *u)
@@ -57,10 +60,12 @@ int wr__stretch_kink_setup(wr_stretch *s)
     if (!s->kink_on)
         return 0;
     s->node_spr = malloc(s->n_nodes * sizeof *s->node_spr);
-    s->kx = calloc(3 * s->n_spr + s->n_br + 1, sizeof *s->kx);
+    s->kx = calloc(4 * s->n_spr + s->n_br + 1, sizeof *s->kx);
     s->touched = calloc(s->n_spr + 1, 1);
-    if (!s->node_spr || !s->kx || !s->touched)
+    s->tl = malloc((s->n_spr + 1) * sizeof *s->tl);
+    if (!s->node_spr || !s->kx || !s->touched || !s->tl)
         return -1;
+    s->n_tl = 0;
     for (i = 0; i < s->n_nodes; i++)
         s->node_spr[i] = -1;
     for (i = s->n_spr; i-- > 0;) /* the first spring on a rail node's w */
@@ -232,66 +237,74 @@ double wr__stretch_kink_static(const wr_stretch *s, const st_wheel *w)
 
 void wr__stretch_kink_predict(wr_stretch *s, double *rhs)
 {
-    size_t i;
-    int j;
+    size_t t;
     if (!s->kink_on)
         return;
-    for (i = 0; i < s->n_spr; i++)
-        if (s->touched[i]) {
-            const st_spring *sp = &s->spr[i];
-            double h = (sp->k - keff_of(s, sp)) * CHI(s, i) - sp->c * CHID(s, i);
-            for (j = sp->b0; j < sp->b0 + sp->nb; j++)
-                h += s->br_e[j] * BFX(s, j);
-            SHADOW(s, i) = h;
-            rhs[sp->a] += h;
-            if (sp->b != ST_GROUND)
-                rhs[sp->b] -= h;
-        }
+    for (t = 0; t < s->n_tl; t++) { /* H, from the last commit */
+        const st_spring *sp = &s->spr[s->tl[t]];
+        double h = HNEXT(s, s->tl[t]);
+        SHADOW(s, s->tl[t]) = h;
+        rhs[sp->a] += h;
+        if (sp->b != ST_GROUND)
+            rhs[sp->b] -= h;
+    }
 }
 
 void wr__stretch_kink_add(wr_stretch *s, const st_wheel *w, double Q)
 {
-    size_t n = (size_t)s->n, d;
+    size_t n = (size_t)s->n, d, b;
+    const unsigned char *nz;
     const double *ca;
     double f;
     if (!s->kink_on || w->kspr < 0)
         return;
     ca = w->cols + (size_t)w->kk * n;
     f = Q * keff_of(s, &s->spr[w->kspr]) * w->kc;
-    for (d = 0; d < n; d++)
-        s->du[d] += f * ca[d];
+    nz = s->col_nz + (size_t)(w - s->w) * s->n_col_blocks;
+    for (b = 0; b < s->n_col_blocks; b++) /* the blocks where the column is not zero */
+        if (nz[b]) {
+            size_t d1 = (b + 1) * ST_COL_BLOCK < n ? (b + 1) * ST_COL_BLOCK : n;
+            for (d = b * ST_COL_BLOCK; d < d1; d++)
+                s->du[d] += f * ca[d];
+        }
     for (d = w->kcb_lo; d < w->kcb_hi; d++)
         s->du[d] -= f * w->kcb[d];
 }
 
-/* One spring's shadow over the step to chi1: branches, rate, force. */
+/* One spring's shadow over the step to chi1: branches, rate, force; and
+ * the next step's H = G_{n+2} - keff chi_{n+2} of its state now. */
 static double shadow_commit(wr_stretch *s, size_t i, double chi1)
 {
     const st_spring *sp = &s->spr[i];
-    double dchi = chi1 - CHI(s, i);
+    double dchi = chi1 - CHI(s, i), keff = keff_of(s, sp), h;
     int b;
-    for (b = sp->b0; b < sp->b0 + sp->nb; b++)
-        BFX(s, b) = s->br_e[b] * BFX(s, b) + s->br_g[b] * dchi;
     CHID(s, i) = 2.0 * dchi / s->cfg.dt - CHID(s, i);
     CHI(s, i) = chi1;
-    return SHADOW(s, i) += keff_of(s, sp) * chi1;
+    h = (sp->k - keff) * chi1 - sp->c * CHID(s, i);
+    for (b = sp->b0; b < sp->b0 + sp->nb; b++) {
+        double f = s->br_e[b] * BFX(s, b) + s->br_g[b] * dchi;
+        BFX(s, b) = f;
+        h += s->br_e[b] * f;
+    }
+    HNEXT(s, i) = h;
+    return SHADOW(s, i) += keff * chi1;
 }
 
 void wr__stretch_kink_load_commit(wr_stretch *s, double *p, const double *Q)
 {
-    size_t i;
+    size_t t;
     int j;
     if (!s->kink_on)
         return;
     for (j = 0; j < s->nw; j++)
         if (s->w[j].kspr >= 0 && !s->touched[s->w[j].kspr]) {
             s->touched[s->w[j].kspr] = 1;
+            s->tl[s->n_tl++] = s->w[j].kspr;
             SHADOW(s, s->w[j].kspr) = 0; /* no history: H = 0 */
         }
-    for (i = 0; i < s->n_spr; i++) {
+    for (t = 0; t < s->n_tl; t++) {
+        size_t i = (size_t)s->tl[t];
         double chi1 = 0, G;
-        if (!s->touched[i])
-            continue;
         for (j = 0; j < s->nw; j++)
             if (s->w[j].kspr == (int)i)
                 chi1 += s->w[j].kc * Q[j];
@@ -309,10 +322,7 @@ double wr__stretch_kink_read(const wr_stretch *s, const st_wheel *w)
     return w->kc * wr__stretch_spring_force(s, (size_t)w->kspr);
 }
 
-double wr__stretch_kink_shadow(const wr_stretch *s, size_t i)
-{
-    return s->kink_on && s->touched[i] ? SHADOW(s, i) : 0.0;
-}
+
 
 void wr__stretch_kink_start(wr_stretch *s, const st_wheel *w, double Q, double *p)
 {
@@ -322,10 +332,13 @@ void wr__stretch_kink_start(wr_stretch *s, const st_wheel *w, double Q, double *
         return;
     sp = &s->spr[w->kspr];
     /* a static start: the shadow relaxed at chi = c Q, its force k chi */
+    if (!s->touched[w->kspr])
+        s->tl[s->n_tl++] = w->kspr;
     s->touched[w->kspr] = 1;
     CHI(s, w->kspr) += w->kc * Q;
     G = sp->k * w->kc * Q;
     SHADOW(s, w->kspr) += G;
+    HNEXT(s, w->kspr) += (sp->k - keff_of(s, sp)) * w->kc * Q; /* the branches relaxed */
     p[sp->a] += G;
     if (sp->b != ST_GROUND)
         p[sp->b] -= G;

@@ -34,13 +34,12 @@ static void patch_stiffness(const wr_stretch *s, size_t a, size_t b, double *K)
     }
 }
 
-int wr__stretch_patch_correction(const wr_stretch *s, size_t e, const double P[6],
-                                 const double Sp[6], double *dc)
+int wr__stretch_patch_block(const wr_stretch *s, size_t e, double C6[36])
 {
-    double K[PATCH_DOFS * PATCH_DOFS], A[PATCH_DOFS * PATCH_DOFS], x[2 * PATCH_DOFS];
+    double K[PATCH_DOFS * PATCH_DOFS], A[PATCH_DOFS * PATCH_DOFS], x[6 * PATCH_DOFS];
     int free_dof[PATCH_DOFS], loc[6], piv[PATCH_DOFS], nf = 0, i, j;
-    size_t a = e >= 2 ? e - 2 : 0, b = e + 3 < s->n_nodes ? e + 3 : s->n_nodes - 1, m;
-    size_t d;
+    size_t a = e >= 2 ? e - 2 : 0, b = e + 3 < s->n_nodes ? e + 3 : s->n_nodes - 1, m, d;
+    size_t want[6];
     if (e < 1 || e + 2 >= s->n_nodes || (e < 2 && e + 3 >= s->n_nodes))
         return -1; /* no node beyond the spread's at either end to clamp */
     m = 2 * (b - a + 1);
@@ -51,31 +50,25 @@ int wr__stretch_patch_correction(const wr_stretch *s, size_t e, const double P[6
         if (!((node == e - 2 && a == e - 2) || (node == e + 3 && b == e + 3)))
             free_dof[nf++] = (int)d;
     }
-    {
-        /* the six dofs of the correction: w(e-1), w(e), theta(e), w(e+1),
-         * theta(e+1), w(e+2) */
-        size_t want[6];
-        want[0] = 2 * (e - 1 - a), want[1] = 2 * (e - a), want[2] = 2 * (e - a) + 1;
-        want[3] = 2 * (e + 1 - a), want[4] = 2 * (e + 1 - a) + 1, want[5] = 2 * (e + 2 - a);
-        for (j = 0; j < 6; j++)
-            for (loc[j] = -1, i = 0; i < nf; i++)
-                if ((size_t)free_dof[i] == want[j])
-                    loc[j] = i;
-    }
+    /* the six dofs of the correction: w(e-1), w(e), theta(e), w(e+1),
+     * theta(e+1), w(e+2) */
+    want[0] = 2 * (e - 1 - a), want[1] = 2 * (e - a), want[2] = 2 * (e - a) + 1;
+    want[3] = 2 * (e + 1 - a), want[4] = 2 * (e + 1 - a) + 1, want[5] = 2 * (e + 2 - a);
+    for (j = 0; j < 6; j++)
+        for (loc[j] = -1, i = 0; i < nf; i++)
+            if ((size_t)free_dof[i] == want[j])
+                loc[j] = i;
     for (i = 0; i < nf; i++)
         for (j = 0; j < nf; j++)
             A[i * nf + j] = K[(size_t)free_dof[i] * m + (size_t)free_dof[j]];
-    memset(x, 0, 2 * (size_t)nf * sizeof *x);
-    for (j = 0; j < 6; j++) { /* columns: P - S and P + S (one solve) */
-        x[2 * loc[j]] += P[j] - Sp[j];
-        x[2 * loc[j] + 1] += P[j] + Sp[j];
-    }
-    if (wr__lu_solve(nf, A, 2, x, piv))
-        return -1;
-    /* P K^-1 P - S K^-1 S = (P - S) K^-1 (P + S) */
-    *dc = 0;
+    memset(x, 0, 6 * (size_t)nf * sizeof *x);
     for (j = 0; j < 6; j++)
-        *dc += (P[j] - Sp[j]) * x[2 * loc[j] + 1];
+        x[6 * loc[j] + j] = 1.0;
+    if (wr__lu_solve(nf, A, 6, x, piv))
+        return -1;
+    for (i = 0; i < 6; i++)
+        for (j = 0; j < 6; j++)
+            C6[6 * i + j] = x[6 * loc[i] + j];
     return 0;
 }
 

@@ -151,6 +151,7 @@ static int static_block(wr_stretch *s, st_wheel *w, size_t e)
             w->C6[6 * i + j] = s->scr6[(size_t)j * n + d[i]];
     w->c6_el = e;
     w->have6 = 1;
+    w->have6p = s->ql_on && !wr__stretch_patch_block(s, e, w->C6p);
     return 0;
 }
 
@@ -165,7 +166,7 @@ static int static_block(wr_stretch *s, st_wheel *w, size_t e)
  * the low-passed force ql; stretch_nearfield.c). */
 static int correction(wr_stretch *s, st_wheel *w, double x)
 {
-    double M[4], P[6], Sp[6], cp = 0, cs = 0, cf;
+    double M[4], P[6], Sp[6], cp = 0, cs = 0, cf = 0;
     size_t e = w->n0 + 1;
     int i, j;
     if (static_block(s, w, e))
@@ -187,10 +188,11 @@ static int correction(wr_stretch *s, st_wheel *w, double x)
         for (j = 0; j < 6; j++) {
             cp += P[i] * w->C6[6 * i + j] * P[j];
             cs += Sp[i] * w->C6[6 * i + j] * Sp[j];
+            cf += (P[i] * P[j] - Sp[i] * Sp[j]) * w->C6p[6 * i + j];
         }
     w->dc = cp - cs + wr__stretch_local_compliance(s, e, x) + wr__stretch_kink_static(s, w);
     w->dr = 0;
-    if (s->ql_on && !wr__stretch_patch_correction(s, e, P, Sp, &cf)) {
+    if (w->have6p) {
         /* the bare rail's part acts at once, the rest through ql */
         w->dr = w->dc - cf - wr__stretch_local_compliance(s, e, x);
         w->dc -= w->dr;
