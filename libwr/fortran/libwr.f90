@@ -715,6 +715,34 @@ module libwr
       type(c_ptr), value :: k
     end subroutine wr_kernel_destroy
 
+    ! the Bloch data shared by the kernels of several speeds (wr_kernel.h)
+    function wr_kernel_waves_create(track, cfg, err) bind(c, name="wr_kernel_waves_create")
+      import :: c_ptr, wr_kernel_config, wr_error
+      type(c_ptr), value :: track
+      type(wr_kernel_config), intent(in) :: cfg
+      type(wr_error), intent(out) :: err
+      type(c_ptr) :: wr_kernel_waves_create
+    end function wr_kernel_waves_create
+
+    subroutine wr_kernel_waves_destroy(waves) bind(c, name="wr_kernel_waves_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: waves
+    end subroutine wr_kernel_waves_destroy
+
+    function wr_kernel_waves_bytes(waves) bind(c, name="wr_kernel_waves_bytes")
+      import :: c_ptr, c_size_t
+      type(c_ptr), value :: waves
+      integer(c_size_t) :: wr_kernel_waves_bytes
+    end function wr_kernel_waves_bytes
+
+    function wr_kernel_create_with(track, waves, cfg, err) bind(c, name="wr_kernel_create_with")
+      import :: c_ptr, wr_kernel_config, wr_error
+      type(c_ptr), value :: track, waves
+      type(wr_kernel_config), intent(in) :: cfg
+      type(wr_error), intent(out) :: err
+      type(c_ptr) :: wr_kernel_create_with
+    end function wr_kernel_create_with
+
     subroutine wr_kernel_size(k, phases, lags, dt, step) bind(c, name="wr_kernel_size")
       import :: c_ptr, c_int, c_double
       type(c_ptr), value :: k

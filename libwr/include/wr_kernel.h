@@ -113,6 +113,42 @@ WR_API wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config
                                    wr_error *err);
 WR_API void wr_kernel_destroy(wr_kernel *k);
 
+/** The speed-independent half of a build, for one track at several
+ *  speeds.  The frequency grid depends on the memory (through the
+ *  automatic period), f_max and alpha, and the phase positions p * step on
+ *  the step: neither on the speed.  So the Bloch data of every frequency
+ *  (receiver and source factors R_j(p), S_j(q) and lambda_j, and their
+ *  omega -> 0+ values) and the track's critical speed can be computed once
+ *  and shared by the kernels of every speed: about a quarter of a paper
+ *  kernel's build (272 phases, 15 kHz, memory 0.1 s).
+ *
+ *  Memory: N_freq x P x 64 bytes (N_freq = ceil(f_max T)); 2250 x 272 at
+ *  the paper's settings is 39 MB (T = 0.15 s).  Refused over 2 GiB. */
+typedef struct wr_kernel_waves wr_kernel_waves;
+
+/** Compute the waves of `track` for kernels of `cfg` (checked as by
+ *  wr_kernel_create, its speed included, but the speed is not used; the
+ *  work runs on cfg->threads threads).  `track` is only read during the
+ *  call; the waves remember its address to refuse another track later, so
+ *  keep that handle alive (and unchanged) while they serve it.
+ *  @return the waves (free with wr_kernel_waves_destroy) or NULL with *err. */
+WR_API wr_kernel_waves *wr_kernel_waves_create(const wr_track *track, const wr_kernel_config *cfg,
+                                               wr_error *err);
+WR_API void wr_kernel_waves_destroy(wr_kernel_waves *waves);
+
+/** The bytes the waves hold (0 for NULL). */
+WR_API size_t wr_kernel_waves_bytes(const wr_kernel_waves *waves);
+
+/** wr_kernel_create with the Bloch data of `waves`: the same table, bit
+ *  for bit (the same calls in the same order), for any speed, memory and
+ *  thread count whose resolved grid (period, f_max, alpha) and step (after
+ *  adjust_step) are the waves' on the same track handle; anything else is
+ *  refused with a message naming the parameter and both values.  `waves`
+ *  is only read: several threads may build kernels from one waves object
+ *  at once.  @return the kernel or NULL with *err filled. */
+WR_API wr_kernel *wr_kernel_create_with(const wr_track *track, const wr_kernel_waves *waves,
+                                        const wr_kernel_config *cfg, wr_error *err);
+
 /** A kernel from a table of your own (e.g. another rail model): P phases,
  *  `lags` = M + 1 lags, step time dt (s, in (0, 1]) and travel per step (m,
  *  in (0, WR_BAY_MAX]); the table

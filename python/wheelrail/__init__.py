@@ -12,7 +12,7 @@ from .errors import (WrError, WrIOError, WrMemoryError, WrRuntimeError, WrSingul
                      WrValueError)
 from .laws import Law
 from .track import Attachment, Rail, Track, free_receptance
-from .green import Green, Kernel, green_time
+from .green import Green, Kernel, KernelWaves, green_time
 from .contact import Result, Wheel, damper_attenuation, kernel, kernel_from_table
 from .roughness import Roughness
 from .defects import (DippedJoint, LocalDip, MeasuredProfile, RailStep, Source, SourceSum,
@@ -65,7 +65,7 @@ __version__ = version()
 
 __all__ = [
     "Attachment", "Law", "Rail", "Track", "free_receptance", "version", "__version__",
-    "Green", "Kernel", "green_time", "kernel",
+    "Green", "Kernel", "KernelWaves", "green_time", "kernel",
     "Result", "StretchResult", "Wheel", "damper_attenuation", "kernel_from_table", "simulate",
     "Roughness", "spectra", "impactref",
     "WheelFlat", "DippedJoint", "RailStep", "LocalDip", "MeasuredProfile", "Source", "SourceSum",

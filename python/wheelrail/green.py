@@ -140,6 +140,53 @@ def green_time(track, x, xi, t, truncate: bool = True, period: float = defaults.
     return Green(track, x, xi, period=period, f_max=f_max)(t, truncate=truncate)
 
 
+def _config(speed, step, memory, f_max, period, adjust_step, threads):
+    """A checked wr_kernel_config of Kernel's and KernelWaves' arguments."""
+    cfg = ffi.new("wr_kernel_config *")
+    lib.wr_kernel_config_init(cfg)
+    cfg.speed = checks.number(speed, "speed", positive=True, unit="m/s")
+    cfg.step = checks.number(step, "step", positive=True, unit="m")
+    cfg.memory = checks.number(memory, "memory", positive=True, unit="s")
+    cfg.adjust_step = 1 if checks.flag(adjust_step, "adjust_step") else 0
+    cfg.threads = (checks.integer(threads, "threads", minimum=1, maximum=64)
+                   if threads is not None else max(1, min(os.cpu_count() or 1, 64)))
+    cfg.grid.f_max = checks.number(f_max, "f_max", positive=True, unit="Hz")
+    if period is not None:
+        cfg.grid.period = checks.number(period, "period", positive=True, unit="s")
+    return cfg
+
+
+class KernelWaves(NativeObject):
+    """The speed-independent half of a Kernel build (wr_kernel_waves): the
+    Bloch data of every frequency of the grid at the phases p * step of
+    `track`, computed once and passed as ``Kernel(..., waves=w)`` to the
+    kernels of any speed with the same track, step, grid (memory's
+    automatic period, or `period`) and f_max; anything else is refused with
+    the parameter named.  Those kernels are bit-identical to ones built
+    without it.  ``.nbytes``: the memory held (about 39 MB for the paper's
+    272 phases at 15 kHz and 0.1 s), freed by close() or when collected.
+    Read-only once made: threads may share it."""
+
+    def __init__(self, track, step=defaults.KERNEL["step"], memory=defaults.KERNEL["memory"],
+                 f_max=defaults.KERNEL["grid"]["f_max"], period=None, adjust_step=False,
+                 threads=None):
+        checks.instance(track, Track, "track")
+        cfg = _config(defaults.KERNEL["speed"], step, memory, f_max, period, adjust_step, threads)
+        # N frequencies x P phases x (R, S) x 2 waves, complex
+        n_freq = math.ceil(cfg.grid.f_max * (cfg.grid.period or Kernel.auto_period(cfg.memory)))
+        require(64 * n_freq * math.ceil(track.bay / cfg.step),
+                f"the waves of {n_freq} frequencies (memory = {cfg.memory:g} s, f_max = "
+                f"{cfg.grid.f_max:g} Hz, step = {cfg.step:g} m)")
+        err = new_error()
+        h = lib.wr_kernel_waves_create(track._handle, cfg, err)
+        if h == ffi.NULL:
+            check_error(err.status or lib.WR_ENOMEM, err)
+        self._own(h, lib.wr_kernel_waves_destroy, "KernelWaves", exclusive=False)
+        self.track = track  # the waves refer to this handle: keep it alive
+        with self._native.use() as wh:
+            self.nbytes = int(lib.wr_kernel_waves_bytes(wh))
+
+
 class Kernel(NativeObject):
     """The moving-wheel kernel table: ``.table[p, k]`` (m/N) is the rail
     deflection at the wheel at bay phase p due to a unit (hat-function)
@@ -151,26 +198,21 @@ class Kernel(NativeObject):
     the others being interpolated in bay phase (wr_kernel.h, "Fine
     steps"); 0 chooses: every row exact up to WR_KERNEL_EXACT_PHASES rows
     per bay, else 2 mm.  ``builtin_product=True`` uses libwr's own matrix
-    product instead of BLAS (the table of a core-only build)."""
+    product instead of BLAS (the table of a core-only build).
+
+    ``waves``: a KernelWaves of this track, step and grid, computed once for
+    every speed: the same table bit for bit, built faster."""
 
     def __init__(self, track, speed=defaults.KERNEL["speed"], step=defaults.KERNEL["step"],
                  memory=defaults.KERNEL["memory"], f_max=defaults.KERNEL["grid"]["f_max"],
                  period=None, adjust_step=False, threads=None,
-                 phase_spacing=defaults.KERNEL["phase_spacing"], builtin_product=False):
+                 phase_spacing=defaults.KERNEL["phase_spacing"], builtin_product=False, waves=None):
         checks.instance(track, Track, "track")
-        cfg = ffi.new("wr_kernel_config *")
-        lib.wr_kernel_config_init(cfg)
-        cfg.speed = checks.number(speed, "speed", positive=True, unit="m/s")
-        cfg.step = checks.number(step, "step", positive=True, unit="m")
-        cfg.memory = checks.number(memory, "memory", positive=True, unit="s")
-        cfg.adjust_step = 1 if checks.flag(adjust_step, "adjust_step") else 0
-        cfg.threads = (checks.integer(threads, "threads", minimum=1, maximum=64)
-                       if threads is not None else max(1, min(os.cpu_count() or 1, 64)))
-        cfg.grid.f_max = checks.number(f_max, "f_max", positive=True, unit="Hz")
+        if waves is not None:
+            checks.instance(waves, KernelWaves, "waves")
+        cfg = _config(speed, step, memory, f_max, period, adjust_step, threads)
         cfg.phase_spacing = checks.number(phase_spacing, "phase_spacing", nonnegative=True, unit="m")
         cfg.builtin_product = 1 if checks.flag(builtin_product, "builtin_product") else 0
-        if period is not None:
-            cfg.grid.period = checks.number(period, "period", positive=True, unit="s")
         # the table P x (M + 1) exists three times: in libwr, as .table and in
         # every stepper made from it (libwr caps one copy at 2 GiB)
         phases = math.ceil(track.bay / cfg.step)
@@ -179,7 +221,11 @@ class Kernel(NativeObject):
                                        f"{cfg.memory:g} s, speed = {cfg.speed:g} m/s, "
                                        f"step = {cfg.step:g} m)")
         err = new_error()
-        h = lib.wr_kernel_create(track._handle, cfg, err)
+        if waves is None:
+            h = lib.wr_kernel_create(track._handle, cfg, err)
+        else:
+            with waves._native.use() as wh:
+                h = lib.wr_kernel_create_with(track._handle, wh, cfg, err)
         if h == ffi.NULL:
             check_error(err.status or lib.WR_ENOMEM, err)
         self._adopt(h, track)

@@ -32,6 +32,7 @@
 #include "timedomain/kernel_phase.h"
 #include "timedomain/kernel_product.h"
 #include "timedomain/kernel_queue.h"
+#include "timedomain/kernel_waves.h"
 #include "receptance/periodic_internal.h"
 #include "track/track_internal.h"
 
@@ -83,11 +84,13 @@ typedef struct build {
     wr__inversion inv;    /* grid and tail constants */
     double dt, step;
     double *pos;          /* phase positions p * step */
+    const wr_kernel_waves *waves; /* precomputed Bloch data (NULL: computed per chunk) */
     /* per chunk */
     size_t f0, nf;        /* first frequency and count in the chunk */
-    wr_cplx (*R)[2];      /* [chunk*P][2] receiver factors */
-    wr_cplx (*S)[2];      /* [chunk*P][2] source factors */
-    wr_cplx (*lam)[2];    /* [chunk][2] */
+    const wr_cplx (*R)[2]; /* [chunk*P][2] receiver factors (Rown or the waves') */
+    const wr_cplx (*S)[2]; /* [chunk*P][2] source factors */
+    const wr_cplx (*lam)[2]; /* [chunk][2] */
+    wr_cplx (*Rown)[2], (*Sown)[2], (*lamown)[2]; /* the build's own, without waves */
     freq_weights *fw;     /* [chunk] the frequency's hat weights and lambda e^{i w P dt} */
     double *Ar, *Ai;      /* [P][2*chunk] */
     double *Cr, *Ci;      /* [2*chunk][ncol] */
@@ -128,7 +131,8 @@ static void task_waves(void *ctx, int w, int nw)
     while ((i = wr__queue_next(&b->queue)) >= 0) {
         double om = omega_of(b, b->f0 + (size_t)i);
         int st = wr__periodic_bloch_at(b->solvers[w], om, (size_t)b->P, b->pos,
-                                       b->R + (size_t)i * b->P, b->S + (size_t)i * b->P, b->lam[i]);
+                                       b->Rown + (size_t)i * b->P, b->Sown + (size_t)i * b->P,
+                                       b->lamown[i]);
         if (st) {
             /* stop here: a later success on this solver would clear its
              * message, which create reports */
@@ -334,8 +338,8 @@ static int interpolates(const wr_kernel_config *cfg, double P, double step)
     return sp > 0 && ceil(P * step / sp - 1e-9) < P;
 }
 
-static int check_config(const wr_track *t, const wr_kernel_config *cfg, wr_error *err, int *P_out,
-                        double *step_out)
+int wr__kernel_check(const wr_track *t, const wr_kernel_config *cfg, wr_error *err, int *P_out,
+                     double *step_out)
 {
     char msg[WR_ERRMSG_SIZE];
     double P, bay;
@@ -454,10 +458,14 @@ static int allocate_interp(build *b, const wr_kernel_config *cfg)
 static int allocate(build *b, lagwork *lw, wr_kernel *K)
 {
     int P = b->P, nrow = b->interp ? b->ph.nc : P;
+    size_t nown = b->waves ? 1 : (size_t)b->chunk; /* with waves: only views */
     b->pos = malloc((size_t)P * sizeof *b->pos);
-    b->R = malloc((size_t)b->chunk * P * sizeof *b->R);
-    b->S = malloc((size_t)b->chunk * P * sizeof *b->S);
-    b->lam = malloc((size_t)b->chunk * sizeof *b->lam);
+    b->Rown = malloc(nown * P * sizeof *b->Rown);
+    b->Sown = malloc(nown * P * sizeof *b->Sown);
+    b->lamown = malloc(nown * sizeof *b->lamown);
+    b->R = (const wr_cplx (*)[2])b->Rown;
+    b->S = (const wr_cplx (*)[2])b->Sown;
+    b->lam = (const wr_cplx (*)[2])b->lamown;
     b->fw = malloc((size_t)b->chunk * sizeof *b->fw);
     b->Ar = malloc((size_t)P * 2 * b->chunk * sizeof(double));
     b->Ai = malloc((size_t)P * 2 * b->chunk * sizeof(double));
@@ -477,7 +485,7 @@ static int allocate(build *b, lagwork *lw, wr_kernel *K)
         if (!b->cgrid || !b->cg0 || !b->cfix)
             return WR_ENOMEM;
     }
-    return (K->table && b->pos && b->R && b->S && b->lam && b->fw && b->Ar && b->Ai && b->Cr && b->Ci &&
+    return (K->table && b->pos && b->Rown && b->Sown && b->lamown && b->fw && b->Ar && b->Ai && b->Cr && b->Ci &&
             b->out && b->k0 && b->solvers && b->status && lw->tail && lw->head)
                ? WR_OK
                : WR_ENOMEM;
@@ -486,7 +494,7 @@ static int allocate(build *b, lagwork *lw, wr_kernel *K)
 static int create_solvers(build *b, wr_error *err)
 {
     int w, i;
-    for (w = 0; w < b->threads; w++)
+    for (w = 0; !b->waves && w < b->threads; w++)
         if (!(b->solvers[w] = wr_periodic_create(b->track, err)))
             return err ? err->status : WR_ENOMEM;
     for (i = 0; i < b->P; i++)
@@ -504,15 +512,31 @@ static int workers_status(const build *b, wr_error *err)
     return WR_OK;
 }
 
+/* The chunk's Bloch data: computed by the workers, or (with waves) the
+ * waves' own arrays and the weights from them (the same expressions). */
+static int chunk_waves(build *b, wr_error *err)
+{
+    size_t i;
+    if (!b->waves) {
+        wr__parallel(wr__queue_init(&b->queue, (int)b->nf, b->threads), task_waves, b);
+        wr__queue_destroy(&b->queue);
+        return workers_status(b, err);
+    }
+    b->R = (const wr_cplx (*)[2])b->waves->R + b->f0 * b->P;
+    b->S = (const wr_cplx (*)[2])b->waves->S + b->f0 * b->P;
+    b->lam = (const wr_cplx (*)[2])b->waves->lam + b->f0;
+    for (i = 0; i < b->nf; i++)
+        frequency_weights(b, (int)i, omega_of(b, b->f0 + i));
+    return WR_OK;
+}
+
 /* The frequency sum, chunk by chunk. */
 static int frequency_sum(build *b, wr_error *err)
 {
     int st;
     for (b->f0 = 0; b->f0 < b->inv.N; b->f0 += (size_t)b->chunk) {
         b->nf = (b->inv.N - b->f0 < (size_t)b->chunk) ? b->inv.N - b->f0 : (size_t)b->chunk;
-        wr__parallel(wr__queue_init(&b->queue, (int)b->nf, b->threads), task_waves, b);
-        wr__queue_destroy(&b->queue);
-        if ((st = workers_status(b, err)))
+        if ((st = chunk_waves(b, err)))
             return st;
         wr__parallel(wr__queue_init(&b->queue, (b->P + FACTOR_ROWS - 1) / FACTOR_ROWS, b->threads),
                      task_factors, b);
@@ -526,14 +550,23 @@ static int frequency_sum(build *b, wr_error *err)
  * the lag corrections; lambda^n at 0+ for the head (Cr reused). */
 static int zero_plus(build *b, lagwork *lw, wr_error *err)
 {
-    wr_periodic *p = b->solvers[0];
     wr_cplx(*lpow)[2];
     int st, i;
     b->f0 = 0;
     b->nf = 1;
-    if ((st = wr__periodic_bloch_at(p, WR__OMEGA_0PLUS, (size_t)b->P, b->pos, b->R, b->S,
-                                    b->lam[0])))
-        return wr__err(err, st, "%s", wr_periodic_errmsg(p));
+    if (b->waves) {
+        b->R = (const wr_cplx (*)[2])b->waves->R0;
+        b->S = (const wr_cplx (*)[2])b->waves->S0;
+        b->lam = &b->waves->lam0;
+    } else {
+        wr_periodic *p = b->solvers[0];
+        b->R = (const wr_cplx (*)[2])b->Rown;
+        b->S = (const wr_cplx (*)[2])b->Sown;
+        b->lam = (const wr_cplx (*)[2])b->lamown;
+        if ((st = wr__periodic_bloch_at(p, WR__OMEGA_0PLUS, (size_t)b->P, b->pos, b->Rown, b->Sown,
+                                        b->lamown[0])))
+            return wr__err(err, st, "%s", wr_periodic_errmsg(p));
+    }
     lw->b = b;
     wr__parallel(b->threads, task_lags, lw);
     lpow = (wr_cplx(*)[2])b->Cr;
@@ -585,7 +618,9 @@ static int fill_rows(build *b, double *table, wr_error *err)
  * itself is sound. */
 static void finish(wr_kernel *K, const build *b, const wr_kernel_config *cfg)
 {
-    if (wr_track_critical_speed(b->track, &K->v_cr, NULL, NULL))
+    if (b->waves)
+        K->v_cr = b->waves->v_cr;
+    else if (wr_track_critical_speed(b->track, &K->v_cr, NULL, NULL))
         K->v_cr = 0.0;
     K->cfg = *cfg;
     K->cfg.step = b->step;
@@ -605,9 +640,9 @@ static void free_build(build *b, lagwork *lw)
     free(b->solvers);
     free(b->status);
     free(b->pos);
-    free(b->R);
-    free(b->S);
-    free(b->lam);
+    free(b->Rown);
+    free(b->Sown);
+    free(b->lamown);
     free(b->fw);
     free(b->Ar);
     free(b->Ai);
@@ -628,7 +663,9 @@ static void free_build(build *b, lagwork *lw)
     free(lw->head);
 }
 
-wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config *cfg, wr_error *err)
+/* wr_kernel_create, with the Bloch data of `waves` when not NULL. */
+static wr_kernel *create(const wr_track *track, const wr_kernel_waves *waves,
+                         const wr_kernel_config *cfg, wr_error *err)
 {
     build b;
     lagwork lw;
@@ -637,8 +674,11 @@ wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config *cfg, 
     double step = 0;
     memset(&b, 0, sizeof b);
     memset(&lw, 0, sizeof lw);
-    if ((st = check_config(track, cfg, err, &P, &step)))
+    if ((st = wr__kernel_check(track, cfg, err, &P, &step)))
         return NULL;
+    if (waves && wr__kernel_waves_match(waves, track, cfg, P, step, err))
+        return NULL;
+    b.waves = waves;
     set_scalars(&b, track, cfg, P, step);
     if ((st = allocate_interp(&b, cfg)) || !(K = calloc(1, sizeof *K)) ||
         (st = allocate(&b, &lw, K))) {
@@ -659,6 +699,21 @@ wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config *cfg, 
     }
     free_build(&b, &lw);
     return K;
+}
+
+wr_kernel *wr_kernel_create(const wr_track *track, const wr_kernel_config *cfg, wr_error *err)
+{
+    return create(track, NULL, cfg, err);
+}
+
+wr_kernel *wr_kernel_create_with(const wr_track *track, const wr_kernel_waves *waves,
+                                 const wr_kernel_config *cfg, wr_error *err)
+{
+    if (!waves) {
+        wr__err(err, WR_EINVAL, "waves is NULL (use wr_kernel_create)");
+        return NULL;
+    }
+    return create(track, waves, cfg, err);
 }
 
 void wr_kernel_destroy(wr_kernel *k)

@@ -20,3 +20,10 @@ void wr_kernel_size(const wr_kernel *k, int *phases, int *lags, double *dt, doub
 const double *wr_kernel_table(const wr_kernel *k);
 double wr_kernel_critical_speed(const wr_kernel *k);
 void wr_kernel_get_config(const wr_kernel *k, wr_kernel_config *cfg);
+typedef struct wr_kernel_waves wr_kernel_waves;
+wr_kernel_waves *wr_kernel_waves_create(const wr_track *track, const wr_kernel_config *cfg,
+                                        wr_error *err);
+void wr_kernel_waves_destroy(wr_kernel_waves *waves);
+size_t wr_kernel_waves_bytes(const wr_kernel_waves *waves);
+wr_kernel *wr_kernel_create_with(const wr_track *track, const wr_kernel_waves *waves,
+                                 const wr_kernel_config *cfg, wr_error *err);
