@@ -263,7 +263,17 @@ def defect_kernel(ctx, pad, bay, dampers, speed, step=None):
     step = defect_step(ctx, speed, bay) if step is None else bay / round(bay / step)
     return _cached(ctx, ("defect_kernel", pad, bay, dampers, float(speed), float(step)),
                    lambda: wr.kernel(ctx.track(pad, bay, dampers), speed=speed, step=step,
-                                     memory=s.defect_memory, f_max=s.f_max))
+                                     memory=s.defect_memory, f_max=s.f_max,
+                                     waves=defect_waves(ctx, pad, bay, dampers, step)))
+
+
+def defect_waves(ctx, pad, bay, dampers, step):
+    """The wr.KernelWaves the defect kernels of one track and step share
+    at every speed (the same tables, their speed-independent half once)."""
+    s = ctx.settings
+    return _cached(ctx, ("defect_waves", pad, bay, dampers, float(step)),
+                   lambda: wr.KernelWaves(ctx.track(pad, bay, dampers), step=step,
+                                          memory=s.defect_memory, f_max=s.f_max))
 
 
 def defect_run(ctx, name, pad, bay, dampers, speed, roughness, length, step=None):

@@ -63,9 +63,21 @@ def run_case(case, kernel, track, threads=1):
     return wr.CaseResult.from_run(case, res, 0.0, time.perf_counter() - t1)
 
 
+def waves_key(case):
+    """Cases with one waves key can build their kernels, whatever their
+    speeds, from one wr.KernelWaves (the Bloch data of the grid); None: a
+    vehicle's case (a kernel set), which shares none."""
+    if case.vehicle is not None:
+        return None
+    return (case.track, case.step, case.memory, case.f_max, case.adjust_step)
+
+
 class KernelGroup:
-    """A pool task: wr.Cases with one kernel key, run one after the other on
-    one kernel (picklable: the cases are plain data)."""
+    """A pool task: wr.Cases run one kernel after the other, the cases of
+    each kernel key on their kernel (picklable: the cases are plain data).
+    Several kernel keys (one track at several speeds: one waves key) share
+    one wr.KernelWaves: the same tables, the speed-independent half of
+    their builds done once."""
 
     def __init__(self, cases, threads=1):
         self.cases, self.threads = list(cases), threads
@@ -80,21 +92,43 @@ class KernelGroup:
         cpu0 = time.process_time()
         first = self.cases[0]
         track = first.track.build()
-        t0 = time.perf_counter()
-        kernel = first.build_kernel(track, threads=self.threads)
-        kernel_seconds = time.perf_counter() - t0
-        out = [run_case(c, kernel, track, self.threads) for c in self.cases]
-        out[0].kernel_seconds = kernel_seconds
+        by_kernel = {}
+        for i, c in enumerate(self.cases):
+            by_kernel.setdefault(c.kernel_key, []).append(i)
+        waves, t0 = None, time.perf_counter()
+        if len(by_kernel) > 1:
+            waves = wr.KernelWaves(track, step=first.step, memory=first.memory, f_max=first.f_max,
+                                   adjust_step=first.adjust_step, threads=self.threads)
+        out = [None] * len(self.cases)
+        for idx in by_kernel.values():  # the waves' time on the first kernel's
+            kernel = self.cases[idx[0]].build_kernel(track, threads=self.threads, waves=waves)
+            kernel_seconds = time.perf_counter() - t0
+            for i in idx:
+                out[i] = run_case(self.cases[i], kernel, track, self.threads)
+            out[idx[0]].kernel_seconds = kernel_seconds
+            t0 = time.perf_counter()
+        if waves is not None:
+            waves.close()
         out[0].task_cpu_seconds = time.process_time() - cpu0  # the group's CPU, on its first case
         return out
 
 
 def groups(cases):
-    """[[index, ...]] of `cases` by kernel key, in order of first appearance."""
+    """[[index, ...]] of `cases` by kernel key, in order of first appearance,
+    the kernel keys next to each other in that order with one waves key
+    (waves_key: e.g. a speed study's speeds of one track) in one group."""
     by_key = {}
     for i, c in enumerate(cases):
         by_key.setdefault(c.kernel_key, []).append(i)
-    return list(by_key.values())
+    out, last = [], None
+    for idx in by_key.values():
+        key = waves_key(cases[idx[0]])
+        if out and key is not None and key == last:
+            out[-1] = out[-1] + idx
+        else:
+            out.append(idx)
+        last = key
+    return out
 
 
 def run(cases, executor=None, progress=None, threads=1, workers=None):

@@ -264,13 +264,19 @@ class Case:
         return s + (f" [{self.label}]" if self.label else "")
 
     # ------------------------------------------------------------ running
-    def build_kernel(self, track: Track | None = None, threads: int | None = None):
+    def build_kernel(self, track: Track | None = None, threads: int | None = None, waves=None):
         """The case's table: a wr.Kernel, or with a vehicle a
-        wheelrail.train.KernelSet for its offsets."""
+        wheelrail.train.KernelSet for its offsets.  `waves`: a wr.KernelWaves
+        of `track` at the case's step, memory and f_max (single wheel only;
+        the same table, built faster)."""
         track = track if track is not None else self.track.build()
         if self.vehicle is None:
+            extra = {} if waves is None else {"waves": waves}
             return make_kernel(track, speed=self.speed, step=self.step, memory=self.memory,
-                               f_max=self.f_max, adjust_step=self.adjust_step, threads=threads)
+                               f_max=self.f_max, adjust_step=self.adjust_step, threads=threads,
+                               **extra)
+        if waves is not None:
+            raise _invalid("waves: a kernel set (a vehicle's case) cannot use wr.KernelWaves")
         offsets = self.vehicle.offsets
         step = common_step(track.bay, offsets, self.step) if self.adjust_step else self.step
         return KernelSet(track, offsets, speed=self.speed, step=step, memory=self.memory,
