@@ -114,21 +114,17 @@ class KernelGroup:
 
 
 def groups(cases):
-    """[[index, ...]] of `cases` by kernel key, in order of first appearance,
-    the kernel keys next to each other in that order with one waves key
-    (waves_key: e.g. a speed study's speeds of one track) in one group."""
+    """[[index, ...]] of `cases` by kernel key, the kernel keys of one waves
+    key (waves_key: one track at several speeds, e.g. the main speed and
+    the speed study's) in one group, in order of first appearance."""
     by_key = {}
     for i, c in enumerate(cases):
         by_key.setdefault(c.kernel_key, []).append(i)
-    out, last = [], None
-    for idx in by_key.values():
-        key = waves_key(cases[idx[0]])
-        if out and key is not None and key == last:
-            out[-1] = out[-1] + idx
-        else:
-            out.append(idx)
-        last = key
-    return out
+    out = {}
+    for key, idx in by_key.items():
+        wk = waves_key(cases[idx[0]])
+        out.setdefault(key if wk is None else ("waves", wk), []).extend(idx)
+    return list(out.values())
 
 
 def run(cases, executor=None, progress=None, threads=1, workers=None):

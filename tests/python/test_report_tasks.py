@@ -28,9 +28,19 @@ def test_grouped_runs_are_bit_identical_to_case_run_serial_and_pooled(reports):
     assert [r.case for r in serial] == cases and [r.case for r in pooled] == cases
     for d, s, p in zip(direct, serial, pooled):
         assert d.same_numbers(s) and d.same_numbers(p)
-    # one kernel per group: the second speed is its own group
-    assert sorted(len(g) for g in tasks.groups(cases)) == [1, 3, 3]
+    # the second speed joins its track's group (one wr.KernelWaves); three kernels
+    assert sorted(len(g) for g in tasks.groups(cases)) == [3, 4]
     assert sum(r.kernel_seconds > 0 for r in serial) == 3
+
+
+def test_groups_share_waves_by_track_step_and_grid_only():
+    from reports import tasks
+    cases = _cases()
+    other_memory = cases[-1].replace(memory=0.03)
+    vehicle = cases[-1].replace(vehicle=wr.Vehicle.bogie())
+    idx = tasks.groups(cases + [other_memory, vehicle])
+    assert idx == [[0, 1, 2, 6], [3, 4, 5], [7], [8]]
+    assert tasks.waves_key(vehicle) is None
 
 
 def test_the_roughness_is_sampled_once_per_process_and_kept_read_only(reports):
