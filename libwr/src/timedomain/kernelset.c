@@ -36,6 +36,7 @@
 
 #include "timedomain/inversion.h"
 #include "timedomain/kernel_product.h"
+#include "timedomain/kernel_waves.h"
 #include "receptance/periodic_internal.h"
 #include "track/track_internal.h"
 
@@ -87,6 +88,7 @@ typedef struct xbuild {
     double *pos;               /* [P] phase positions */
     wr_cplx (*R)[2], (*S)[2];  /* [nfreq * P] separable factors of every frequency */
     wr_cplx (*lam)[2];         /* [nfreq] */
+    wr_kernel_waves *waves;    /* when not NULL: R, S, lam and the 0+ data are its (not owned here) */
     wr_periodic **solvers;
     int *status;
     xdiff *dl;                 /* [nd] the offset differences */
@@ -518,7 +520,13 @@ static int build_cross(xbuild *b, const xdiff *x, const double *head, double *T,
     cross_tail(&b->inv, b->dt, b->step, D, (int)M, b->nw == 4 ? b->mirror : 0.0, tail);
     {
         wr_cplx lam[2];
-        if ((st = wr__periodic_bloch_at(b->solvers[0], WR__OMEGA_0PLUS, (size_t)P, b->pos, R0, S0, lam))) {
+        if (b->waves) { /* the same call's values, made once */
+            memcpy(R0, b->waves->R0, (size_t)P * sizeof *R0);
+            memcpy(S0, b->waves->S0, (size_t)P * sizeof *S0);
+            lam[0] = b->waves->lam0[0];
+            lam[1] = b->waves->lam0[1];
+        } else if ((st = wr__periodic_bloch_at(b->solvers[0], WR__OMEGA_0PLUS, (size_t)P, b->pos, R0,
+                                               S0, lam))) {
             wr__err(err, st, "%s", wr_periodic_errmsg(b->solvers[0]));
             goto done;
         }
@@ -574,9 +582,11 @@ static void xbuild_free(xbuild *b)
         free(arrays[i]);
     free(b->solvers);
     free(b->status);
-    free(b->R);
-    free(b->S);
-    free(b->lam);
+    if (!b->waves) {
+        free(b->R);
+        free(b->S);
+        free(b->lam);
+    }
     free(b->dl);
     free(b->mapb);
     free(b->mapa);
@@ -689,14 +699,20 @@ static int check_set_config(wr_kernel_set_config *sc, const wr_kernel_set_config
 }
 
 /* The single-wheel kernel; bad offsets are refused before the expensive
- * build when the step is known (not adjusted), after it otherwise. */
+ * build when the step is known (not adjusted), after it otherwise.  With
+ * cross tables to build (`shared`), the Bloch waves of every frequency
+ * first: the base kernel and the cross tables use the same ones. */
 static int base_kernel(wr_kernel_set *s, const wr_track *track, const wr_kernel_config *kernel_cfg,
-                       const double *offsets, wr_kernel_config *kc, wr_error *err)
+                       const double *offsets, int shared, wr_kernel_config *kc,
+                       wr_kernel_waves **waves, wr_error *err)
 {
     if (kernel_cfg && !kernel_cfg->adjust_step && wr__finite(kernel_cfg->step) &&
         kernel_cfg->step > 0 && check_offsets(s->N, offsets, kernel_cfg->step, s->A, err))
         return WR_EINVAL;
-    if (!(s->base = wr_kernel_create(track, kernel_cfg, err)))
+    if (shared && !(*waves = wr_kernel_waves_create(track, kernel_cfg, err)))
+        return err ? err->status : WR_EINVAL;
+    if (!(s->base = *waves ? wr_kernel_create_with(track, *waves, kernel_cfg, err)
+                           : wr_kernel_create(track, kernel_cfg, err)))
         return err ? err->status : WR_EINVAL;
     wr_kernel_size(s->base, &s->P, &s->M, &s->dt, &s->step);
     s->M -= 1;
@@ -763,9 +779,15 @@ static int xbuild_setup(xbuild *b, const wr_kernel_set *s, const wr_track *track
     b->mirror = -1.0;
     wr__inversion_init(&b->inv, &track->cfg.rail, &kc->grid);
     b->pos = malloc((size_t)s->P * sizeof *b->pos);
-    b->R = malloc(b->inv.N * s->P * sizeof *b->R);
-    b->S = malloc(b->inv.N * s->P * sizeof *b->S);
-    b->lam = malloc(b->inv.N * sizeof *b->lam);
+    if (b->waves) {
+        b->R = b->waves->R;
+        b->S = b->waves->S;
+        b->lam = b->waves->lam;
+    } else {
+        b->R = malloc(b->inv.N * s->P * sizeof *b->R);
+        b->S = malloc(b->inv.N * s->P * sizeof *b->S);
+        b->lam = malloc(b->inv.N * sizeof *b->lam);
+    }
     b->solvers = calloc((size_t)b->threads, sizeof *b->solvers);
     b->status = calloc((size_t)b->threads, sizeof *b->status);
     b->dl = calloc((size_t)nD, sizeof *b->dl);
@@ -789,14 +811,16 @@ static int xbuild_setup(xbuild *b, const wr_kernel_set *s, const wr_track *track
     return WR_OK;
 }
 
-/* The Bloch waves of every frequency, on the build's threads. */
+/* The Bloch waves of every frequency, on the build's threads (none to do
+ * with the base kernel's waves). */
 static int xbuild_waves(xbuild *b, wr_error *err)
 {
     int w;
-    for (w = 0; w < b->threads; w++)
+    for (w = 0; !b->waves && w < b->threads; w++)
         if (!(b->solvers[w] = wr_periodic_create(b->track, err)))
             return err ? err->status : WR_ENOMEM;
-    wr__parallel(b->threads, task_waves_all, b);
+    if (!b->waves)
+        wr__parallel(b->threads, task_waves_all, b);
     for (w = 0; w < b->threads; w++)
         if (b->status[w])
             return wr__err(err, b->status[w], "%s", wr_periodic_errmsg(b->solvers[w]));
@@ -892,7 +916,8 @@ wr_kernel_set *wr_kernel_set_create(const wr_track *track, const wr_kernel_confi
     if (check_set_config(&sc, set_cfg, wheels, offsets, err) ||
         !(s = set_alloc(wheels, offsets, err)))
         return NULL;
-    if ((st = base_kernel(s, track, kernel_cfg, offsets, &kc, err)))
+    /* cross tables (offset differences) exist with a second wheel or causal tables */
+    if ((st = base_kernel(s, track, kernel_cfg, offsets, wheels > 1 || sc.causal, &kc, &b.waves, err)))
         goto fail;
     if (!sc.causal) {
         peak = table_peak(wr_kernel_table(s->base), (size_t)s->P * (s->M + 1));
@@ -915,6 +940,7 @@ fail:
     s = NULL;
 done:
     xbuild_free(&b);
+    wr_kernel_waves_destroy(b.waves);
     free(Dlist);
     return s;
 }
