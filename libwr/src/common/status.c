@@ -59,4 +59,3 @@ int wr__err(wr_error *err, int status, const char *fmt, ...)
     return status;
 }
 
-int wr__finite(double x) { return isfinite(x) != 0; }

@@ -4,6 +4,7 @@
 #define WR_COMMON_H
 
 #include <complex.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 
@@ -26,8 +27,9 @@ int wr__err(wr_error *err, int status, const char *fmt, ...)
 #endif
     ;
 
-/* 1 if x is finite (not NaN, not inf). */
-int wr__finite(double x);
+/* 1 if x is finite (not NaN, not inf); inline: the checks of whole tables
+ * call it per entry. */
+static inline int wr__finite(double x) { return isfinite(x) != 0; }
 
 /* Physics helpers (physics.c).  sgn(omega) as used by hysteretic damping:
  * -1, 0 or +1. */

@@ -69,8 +69,8 @@ static double nyquist_compliance(const wr_kernel *kernel, const wr_contact_confi
         wr_kernel_size(kernel, &P, &lags, NULL, NULL);
         for (p = 0; p < P; p++) {
             double sum = 0;
-            for (k = 0; k < lags; k++)
-                sum += (k % 2 ? -1.0 : 1.0) * tab[(size_t)p * lags + k];
+            for (k = 0; k < lags; k++) /* sum + (-x) is sum - x exactly */
+                sum = (k & 1) ? sum - tab[(size_t)p * lags + k] : sum + tab[(size_t)p * lags + k];
             kn = fmin(kn, sum);
         }
     }

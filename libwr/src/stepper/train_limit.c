@@ -32,8 +32,10 @@ int wr__train_dt_limit(const wr_train *t, const wr_kernel_set *set, double *dt_m
             double mx = 0, mn = 0;
             for (p = 0; p < P; p++) {
                 double sum = 0;
+                /* (-1) x is -x exactly, and sum + (-x) is sum - x: the
+                 * alternating sum without a multiply or a modulo */
                 for (k = 0; k < L; k++)
-                    sum += ((f + k) % 2 ? -1.0 : 1.0) * T[(size_t)p * L + k];
+                    sum = ((f + k) & 1) ? sum - T[(size_t)p * L + k] : sum + T[(size_t)p * L + k];
                 mx = fmax(mx, fabs(sum));
                 mn = fmin(mn, sum);
             }

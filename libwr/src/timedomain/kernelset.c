@@ -1015,8 +1015,12 @@ wr_kernel_set *wr_kernel_set_from_tables(int wheels, const double *offsets, int 
             memcpy(s->tab[ij], tables[ij], bytes);
             s->bytes += bytes;
         }
-    /* the single-wheel kernel: wheel 0's self table at the reference phase */
-    {
+    /* the single-wheel kernel: wheel 0's self table at the reference phase
+     * (the table itself when wheel 0 is there: every single-wheel stepper) */
+    if (pmod(s->A[0], phases) == 0) {
+        if (!(s->base = wr_kernel_from_table(phases, s->M + 1, dt, step, s->tab[0], err)))
+            goto fail;
+    } else {
         double *K0 = malloc((size_t)phases * (s->M + 1) * sizeof *K0);
         long p;
         if (!K0) {

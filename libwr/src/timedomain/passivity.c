@@ -130,12 +130,13 @@ static void pair_spectra(const wr_kernel_set *set, int N, int P, size_t n, doubl
         double *r = re + (size_t)ij * n, *m = im + (size_t)ij * n;
         if (!T || lags == 0)
             continue;
-        for (k = 0; k < lags; k++) {
-            double s = 0;
-            for (p = 0; p < P; p++)
-                s += T[(size_t)p * lags + k];
-            r[first + k] = s / P;
-        }
+        /* the phase average, row by row (the table's order in memory):
+         * each lag's sum still runs over p = 0, 1, ... from 0 (r is zeroed) */
+        for (p = 0; p < P; p++)
+            for (k = 0; k < lags; k++)
+                r[first + k] += T[(size_t)p * lags + k];
+        for (k = 0; k < lags; k++)
+            r[first + k] /= P;
         fft(r, m, n, cw, sw);
     }
 }
