@@ -264,11 +264,15 @@ def unstable(ctx, data, config):
 
 
 def rail_margin(ctx, data, centres):
-    """(f, margin / |A_00|) of the bogie's discrete rail receptance."""
+    """(f, margin / |A_00|) of the bogie's discrete rail receptance (cached:
+    the figure and the differences section ask for the same)."""
     ks = data["sets"]["bogie"]
     f = np.geomspace(centres[0] / 1.12, min(centres[-1] * 1.12, MARGIN_F_MAX), 400)
-    A = ml.rail_from_tables(ks.tables(), 2, ks.dt, f)
-    return f, ml.passivity_margin(A) / np.abs(A[:, 0, 0])
+    key = ("multiwheel-margin", id(ks), f.tobytes())
+    if key not in ctx.cache:
+        A = ml.rail_from_tables(ks.tables(), 2, ks.dt, f)
+        ctx.cache[key] = (ks, f, ml.passivity_margin(A) / np.abs(A[:, 0, 0]))  # ks kept: its id stays its own
+    return ctx.cache[key][1].copy(), ctx.cache[key][2].copy()
 
 
 #: the refinement of the section's convergence check: step halved, grid doubled
