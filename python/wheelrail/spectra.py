@@ -42,6 +42,7 @@ destroyed from any thread (``FFTW_PLANNER_LOCK`` is no longer needed).
 """
 from __future__ import annotations
 
+import functools
 import math
 import threading
 
@@ -94,6 +95,25 @@ class _Workspace:
 
     def msg(self):
         return ffi.string(lib.wr_spectrum_errmsg(self.h)).decode(errors="replace")
+
+
+_THREAD = threading.local()
+
+
+def _workspace(n):
+    """The calling thread's workspace for length n, kept for the next call
+    of that length (a plan costs about 1 ms at 50 000 points, as much as the
+    transform; FFTW_ESTIMATE plans the same transform every time, so the
+    numbers do not change).  A workspace is used by one thread at a time:
+    hence one per thread."""
+    cache = getattr(_THREAD, "spaces", None)
+    if cache is None:
+        cache = _THREAD.spaces = {}
+    if n not in cache:
+        if len(cache) >= 8:  # a few lengths recur; bound the memory
+            cache.clear()
+        cache[n] = _Workspace(n)
+    return cache[n]
 
 
 # ------------------------------------------------------------------ bands
@@ -178,6 +198,15 @@ def window(name, n):
     raise _invalid(f"window = {name!r}: expected one of {', '.join(WINDOWS)}")
 
 
+@functools.lru_cache(maxsize=16)
+def _window(name, n):
+    """window(name, n), read-only and kept (the segments of every record of
+    one length share it)."""
+    w = window(name, n)
+    w.setflags(write=False)
+    return w
+
+
 def estimator(window="hann", segment=None, overlap=0.5, fs=None, n=None):
     """A one-line description of a spectral estimator, for reports: the
     window, its power correction, segments and resolution."""
@@ -223,7 +252,7 @@ def _segments(x, window_name, segment, overlap, detrend):
         raise _invalid(f"overlap = {overlap!r}: expected a number in [0, 1)") from None
     if not 0.0 <= ov < 1.0:
         raise _invalid(f"overlap = {ov}: expected a number in [0, 1)")
-    w = window(window_name, length)
+    w = _window(window_name, length)
     hop = max(1, int(round(length * (1.0 - ov))))
     starts = range(0, x.size - length + 1, hop)
     segs = [_detrended(x[s:s + length], detrend) for s in starts]
@@ -234,7 +263,7 @@ def dft(signal, fs):
     """One-sided DFT X_k = sum x_n exp(-2 pi i k n / N): (f, X complex128)."""
     x = series(signal)
     fs = positive(fs, "fs")
-    w = _Workspace(x.size)
+    w = _workspace(x.size)
     X = np.empty(x.size // 2 + 1, dtype=np.complex128)
     check(lib.wr_spectrum_dft(w.h, dptr(x), dptr_out(X)), w.msg)
     return _frequencies(x.size, fs), X
@@ -259,7 +288,7 @@ def amplitude(signal, fs, window="rectangular", scaling="power", segment=None, o
         raise _invalid(f"scaling = {scaling!r}: expected 'power' or 'amplitude'")
     segs, w = _segments(x, window, segment, overlap, detrend)
     n = segs[0].size
-    ws = _Workspace(n)
+    ws = _workspace(n)
     amp = np.empty(n // 2 + 1)
     if w is None and len(segs) == 1:  # rectangular, one segment: the exact DFT amplitudes
         check(lib.wr_spectrum_amplitude(ws.h, dptr(segs[0]), dptr_out(amp)), ws.msg)
@@ -283,7 +312,7 @@ def harmonics(signal, fs, periods, count):
     x = series(signal)
     fs = positive(fs, "fs")
     periods, count = _count(periods, "periods"), _count(count, "count")
-    w = _Workspace(x.size)
+    w = _workspace(x.size)
     c = np.empty(count, dtype=np.complex128)
     check(lib.wr_spectrum_harmonics(w.h, dptr(x), periods, count, dptr_out(c)), w.msg)
     return np.arange(count) * (periods * fs / x.size), c
@@ -308,7 +337,7 @@ def third_octave(signal, fs, fmin=31.5, fmax=1600.0, window="rectangular", segme
     fs = positive(fs, "fs")
     ks = band_numbers(fmin, fmax)
     segs, w = _segments(x, window, segment, overlap, detrend)
-    ws = _Workspace(segs[0].size)
+    ws = _workspace(segs[0].size)
     ms = np.empty(ks.size)
     total = np.zeros(ks.size)
     for seg in segs:
