@@ -45,3 +45,13 @@ def test_waves_that_do_not_fit_are_refused(track):
     waves.close()
     with pytest.raises(wr.errors.WrRuntimeError, match="KernelWaves is closed"):
         wr.Kernel(track, speed=60.0, waves=waves, **KW)
+
+
+def test_a_case_builds_its_kernel_from_waves_and_a_vehicle_case_refuses_them(track):
+    waves = wr.KernelWaves(track, **KW)
+    case = wr.Case(wr.TrackSpec.of(track), speed=50.0, kind="smooth", length=2.0, **KW)
+    k = case.build_kernel(track, threads=1, waves=waves)
+    assert k.table.tobytes() == case.build_kernel(track, threads=1).table.tobytes()
+    bogie = case.replace(vehicle=wr.Vehicle.bogie())
+    with pytest.raises(wr.errors.WrValueError, match="waves"):
+        bogie.build_kernel(track, waves=waves)
