@@ -56,7 +56,13 @@ def _kernel(track, s):
 
 
 def _run(track, kernel, rough, length):
-    return wr.simulate(track, speed=kernel.speed, roughness=rough, length=length, kernel=kernel)
+    """wr.simulate on `rough` (a seed's excitation or None), its profile
+    taken from the worker's samples (reports.tasks.roughness_profile: the
+    array wr.simulate would sample, kept for the next run of that seed)."""
+    from .. import tasks
+    profile = None if rough is None else tasks.roughness_profile(
+        rough, int(round(length / kernel.step)), kernel.step)
+    return wr.simulate(track, speed=kernel.speed, roughness=profile, length=length, kernel=kernel)
 
 
 def _bogie(s, law):
@@ -118,7 +124,7 @@ def _causal_runs(s, pad, bay):
     """A pool task (settings in, numbers out): the causal twin's runs of one
     bay and pad (smooth at 0.544 m; rough with and without dampers, seed
     ``settings.seed``) reduced to _numbers."""
-    rough = wr.Roughness.paper(seed=s.seed)
+    rough = wr.Excitation(kind="rough", seed=s.seed)  # wr.Roughness.paper(seed=s.seed)
     t = _track(pad, bay, False, "causal")
     k = _kernel(t, s)
     smooth = _run(t, k, None, s.smooth_bays * 0.544) if bay == 0.544 else None
