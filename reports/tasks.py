@@ -27,6 +27,7 @@ pool (one worker) each job runs in this process when its result is asked.
 """
 from __future__ import annotations
 
+import collections
 import concurrent.futures as cf
 import functools
 import time
@@ -90,25 +91,28 @@ class KernelGroup:
 
     def run(self):
         cpu0 = time.process_time()
-        first = self.cases[0]
-        track = first.track.build()
         by_kernel = {}
         for i, c in enumerate(self.cases):
             by_kernel.setdefault(c.kernel_key, []).append(i)
-        waves, t0 = None, time.perf_counter()
-        if len(by_kernel) > 1:
-            waves = wr.KernelWaves(track, step=first.step, memory=first.memory, f_max=first.f_max,
-                                   adjust_step=first.adjust_step, threads=self.threads)
-        out = [None] * len(self.cases)
-        for idx in by_kernel.values():  # the waves' time on the first kernel's
-            kernel = self.cases[idx[0]].build_kernel(track, threads=self.threads, waves=waves)
+        shared = collections.Counter(waves_key(self.cases[idx[0]]) for idx in by_kernel.values())
+        tracks, waves, out = {}, {}, [None] * len(self.cases)
+        for idx in by_kernel.values():
+            first = self.cases[idx[0]]
+            if first.track not in tracks:
+                tracks[first.track] = first.track.build()
+            track, key = tracks[first.track], waves_key(first)
+            t0 = time.perf_counter()  # the waves' time goes on their first kernel's
+            if key is not None and shared[key] > 1 and key not in waves:
+                waves[key] = wr.KernelWaves(track, step=first.step, memory=first.memory,
+                                            f_max=first.f_max, adjust_step=first.adjust_step,
+                                            threads=self.threads)
+            kernel = first.build_kernel(track, threads=self.threads, waves=waves.get(key))
             kernel_seconds = time.perf_counter() - t0
             for i in idx:
                 out[i] = run_case(self.cases[i], kernel, track, self.threads)
             out[idx[0]].kernel_seconds = kernel_seconds
-            t0 = time.perf_counter()
-        if waves is not None:
-            waves.close()
+        for w in waves.values():
+            w.close()
         out[0].task_cpu_seconds = time.process_time() - cpu0  # the group's CPU, on its first case
         return out
 

@@ -104,3 +104,14 @@ def test_started_cases_and_thread_jobs_give_the_same_results_with_and_without_a_
     for a, b, c, d in zip(ref, started.result(), job.result(), got):
         assert a.same_numbers(b) and a.same_numbers(c) and a.same_numbers(d)
     assert [r.case for r in got] == cases
+
+
+def test_a_group_of_mixed_keys_shares_waves_only_where_they_fit(reports):
+    """KernelGroup on cases of two memories and two tracks: the waves only
+    between the kernels of one track, step and grid; the numbers Case.run's."""
+    from reports import tasks
+    cases = _cases()
+    mixed = cases + [cases[-1].replace(memory=0.03, speed=50.0)]
+    got = tasks.KernelGroup(mixed).run()
+    for c, r in zip(mixed, got):
+        assert r.case == c and c.run(threads=1).same_numbers(r)
