@@ -33,6 +33,7 @@ The default pool starts its workers with multiprocessing's "forkserver" (or
 from __future__ import annotations
 
 import concurrent.futures as cf
+import ctypes
 import dataclasses
 import multiprocessing
 import os
@@ -481,10 +482,27 @@ def _tasks(cases):
     return [groups[k] for k in order]
 
 
+def _keep_freed_memory():
+    """A worker's initializer: with glibc, keep the memory it frees for its
+    next allocation instead of handing it back to the system and faulting
+    it in again (mallopt M_TRIM_THRESHOLD 512 MiB, M_MMAP_THRESHOLD 256 MiB).
+    A worker allocates and frees tables and work arrays of 5-40 MB for every
+    kernel and run; the page faults were about a third of a contact
+    stepper's set-up.  Only where memory comes from: no number changes.
+    Elsewhere (no mallopt) nothing is done."""
+    try:
+        libc = ctypes.CDLL(None)
+        libc.mallopt(-1, 512 << 20)  # M_TRIM_THRESHOLD (glibc malloc.h)
+        libc.mallopt(-3, 256 << 20)  # M_MMAP_THRESHOLD
+    except (OSError, AttributeError):
+        pass
+
+
 def default_executor(workers: int | None = None) -> cf.Executor:
     """A local process pool of ``workers`` (default os.cpu_count()) processes.
     On POSIX the workers are forked from a server that has imported
-    wheelrail once (multiprocessing "forkserver"); elsewhere "spawn"."""
+    wheelrail once (multiprocessing "forkserver"); elsewhere "spawn".  The
+    workers keep the memory they free (_keep_freed_memory)."""
     n = workers or os.cpu_count() or 1
     methods = multiprocessing.get_all_start_methods()
     if "forkserver" in methods:
@@ -492,7 +510,7 @@ def default_executor(workers: int | None = None) -> cf.Executor:
         ctx.set_forkserver_preload(["wheelrail", "wheelrail.sweep"])
     else:
         ctx = multiprocessing.get_context("spawn")
-    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=_keep_freed_memory)
 
 
 def sweep(cases: Sequence, executor: cf.Executor | None = None, *, workers: int | None = None,

@@ -115,3 +115,8 @@ def test_a_group_of_mixed_keys_shares_waves_only_where_they_fit(reports):
     got = tasks.KernelGroup(mixed).run()
     for c, r in zip(mixed, got):
         assert r.case == c and c.run(threads=1).same_numbers(r)
+
+
+def test_the_pool_initializer_only_sets_allocator_options():
+    from wheelrail.sweep import _keep_freed_memory
+    assert _keep_freed_memory() is None and _keep_freed_memory() is None  # idempotent, never raises
