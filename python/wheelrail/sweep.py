@@ -482,7 +482,7 @@ def _tasks(cases):
     return [groups[k] for k in order]
 
 
-def _keep_freed_memory():
+def keep_freed_memory():
     """A worker's initializer: with glibc, keep the memory it frees for its
     next allocation instead of handing it back to the system and faulting
     it in again (mallopt M_TRIM_THRESHOLD 512 MiB, M_MMAP_THRESHOLD 256 MiB).
@@ -502,7 +502,7 @@ def default_executor(workers: int | None = None) -> cf.Executor:
     """A local process pool of ``workers`` (default os.cpu_count()) processes.
     On POSIX the workers are forked from a server that has imported
     wheelrail once (multiprocessing "forkserver"); elsewhere "spawn".  The
-    workers keep the memory they free (_keep_freed_memory)."""
+    workers keep the memory they free (keep_freed_memory)."""
     n = workers or os.cpu_count() or 1
     methods = multiprocessing.get_all_start_methods()
     if "forkserver" in methods:
@@ -510,7 +510,7 @@ def default_executor(workers: int | None = None) -> cf.Executor:
         ctx.set_forkserver_preload(["wheelrail", "wheelrail.sweep"])
     else:
         ctx = multiprocessing.get_context("spawn")
-    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=_keep_freed_memory)
+    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=keep_freed_memory)
 
 
 def sweep(cases: Sequence, executor: cf.Executor | None = None, *, workers: int | None = None,

@@ -118,5 +118,5 @@ def test_a_group_of_mixed_keys_shares_waves_only_where_they_fit(reports):
 
 
 def test_the_pool_initializer_only_sets_allocator_options():
-    from wheelrail.sweep import _keep_freed_memory
-    assert _keep_freed_memory() is None and _keep_freed_memory() is None  # idempotent, never raises
+    from wheelrail.sweep import keep_freed_memory
+    assert keep_freed_memory() is None and keep_freed_memory() is None  # idempotent, never raises

@@ -50,6 +50,8 @@ def run(args):
     except ImportError as e:
         raise OSError(f"the report needs jinja2 and matplotlib (pip install 'wheelrail[report]'): {e}")
     from .. import report as reports
+    from ..sweep import keep_freed_memory
+    keep_freed_memory()  # this process's kernels and runs too, as the pool's workers
     t0 = time.perf_counter()
     log = reports.assemble.Progress(enabled=not args.quiet)
     path = reports.build_report(args.out, quick=args.quick, workers=args.workers, log=log)
