@@ -27,6 +27,7 @@ pool (one worker) each job runs in this process when its result is asked.
 """
 from __future__ import annotations
 
+import collections
 import concurrent.futures as cf
 import functools
 import time
@@ -63,9 +64,21 @@ def run_case(case, kernel, track, threads=1):
     return wr.CaseResult.from_run(case, res, 0.0, time.perf_counter() - t1)
 
 
+def waves_key(case):
+    """Cases with one waves key can build their kernels, whatever their
+    speeds, from one wr.KernelWaves (the Bloch data of the grid); None: a
+    vehicle's case (a kernel set), which shares none."""
+    if case.vehicle is not None:
+        return None
+    return (case.track, case.step, case.memory, case.f_max, case.adjust_step)
+
+
 class KernelGroup:
-    """A pool task: wr.Cases with one kernel key, run one after the other on
-    one kernel (picklable: the cases are plain data)."""
+    """A pool task: wr.Cases run one kernel after the other, the cases of
+    each kernel key on their kernel (picklable: the cases are plain data).
+    Several kernel keys (one track at several speeds: one waves key) share
+    one wr.KernelWaves: the same tables, the speed-independent half of
+    their builds done once."""
 
     def __init__(self, cases, threads=1):
         self.cases, self.threads = list(cases), threads
@@ -78,23 +91,44 @@ class KernelGroup:
 
     def run(self):
         cpu0 = time.process_time()
-        first = self.cases[0]
-        track = first.track.build()
-        t0 = time.perf_counter()
-        kernel = first.build_kernel(track, threads=self.threads)
-        kernel_seconds = time.perf_counter() - t0
-        out = [run_case(c, kernel, track, self.threads) for c in self.cases]
-        out[0].kernel_seconds = kernel_seconds
+        by_kernel = {}
+        for i, c in enumerate(self.cases):
+            by_kernel.setdefault(c.kernel_key, []).append(i)
+        shared = collections.Counter(waves_key(self.cases[idx[0]]) for idx in by_kernel.values())
+        tracks, waves, out = {}, {}, [None] * len(self.cases)
+        for idx in by_kernel.values():
+            first = self.cases[idx[0]]
+            if first.track not in tracks:
+                tracks[first.track] = first.track.build()
+            track, key = tracks[first.track], waves_key(first)
+            t0 = time.perf_counter()  # the waves' time goes on their first kernel's
+            if key is not None and shared[key] > 1 and key not in waves:
+                waves[key] = wr.KernelWaves(track, step=first.step, memory=first.memory,
+                                            f_max=first.f_max, adjust_step=first.adjust_step,
+                                            threads=self.threads)
+            kernel = first.build_kernel(track, threads=self.threads, waves=waves.get(key))
+            kernel_seconds = time.perf_counter() - t0
+            for i in idx:
+                out[i] = run_case(self.cases[i], kernel, track, self.threads)
+            out[idx[0]].kernel_seconds = kernel_seconds
+        for w in waves.values():
+            w.close()
         out[0].task_cpu_seconds = time.process_time() - cpu0  # the group's CPU, on its first case
         return out
 
 
 def groups(cases):
-    """[[index, ...]] of `cases` by kernel key, in order of first appearance."""
+    """[[index, ...]] of `cases` by kernel key, the kernel keys of one waves
+    key (waves_key: one track at several speeds, e.g. the main speed and
+    the speed study's) in one group, in order of first appearance."""
     by_key = {}
     for i, c in enumerate(cases):
         by_key.setdefault(c.kernel_key, []).append(i)
-    return list(by_key.values())
+    out = {}
+    for key, idx in by_key.items():
+        wk = waves_key(cases[idx[0]])
+        out.setdefault(key if wk is None else ("waves", wk), []).extend(idx)
+    return list(out.values())
 
 
 def run(cases, executor=None, progress=None, threads=1, workers=None):

@@ -33,6 +33,7 @@ The default pool starts its workers with multiprocessing's "forkserver" (or
 from __future__ import annotations
 
 import concurrent.futures as cf
+import ctypes
 import dataclasses
 import multiprocessing
 import os
@@ -264,13 +265,19 @@ class Case:
         return s + (f" [{self.label}]" if self.label else "")
 
     # ------------------------------------------------------------ running
-    def build_kernel(self, track: Track | None = None, threads: int | None = None):
+    def build_kernel(self, track: Track | None = None, threads: int | None = None, waves=None):
         """The case's table: a wr.Kernel, or with a vehicle a
-        wheelrail.train.KernelSet for its offsets."""
+        wheelrail.train.KernelSet for its offsets.  `waves`: a wr.KernelWaves
+        of `track` at the case's step, memory and f_max (single wheel only;
+        the same table, built faster)."""
         track = track if track is not None else self.track.build()
         if self.vehicle is None:
+            extra = {} if waves is None else {"waves": waves}
             return make_kernel(track, speed=self.speed, step=self.step, memory=self.memory,
-                               f_max=self.f_max, adjust_step=self.adjust_step, threads=threads)
+                               f_max=self.f_max, adjust_step=self.adjust_step, threads=threads,
+                               **extra)
+        if waves is not None:
+            raise _invalid("waves: a kernel set (a vehicle's case) cannot use wr.KernelWaves")
         offsets = self.vehicle.offsets
         step = common_step(track.bay, offsets, self.step) if self.adjust_step else self.step
         return KernelSet(track, offsets, speed=self.speed, step=step, memory=self.memory,
@@ -475,10 +482,27 @@ def _tasks(cases):
     return [groups[k] for k in order]
 
 
+def keep_freed_memory():
+    """A worker's initializer: with glibc, keep the memory it frees for its
+    next allocation instead of handing it back to the system and faulting
+    it in again (mallopt M_TRIM_THRESHOLD 512 MiB, M_MMAP_THRESHOLD 256 MiB).
+    A worker allocates and frees tables and work arrays of 5-40 MB for every
+    kernel and run; the page faults were about a third of a contact
+    stepper's set-up.  Only where memory comes from: no number changes.
+    Elsewhere (no mallopt) nothing is done."""
+    try:
+        libc = ctypes.CDLL(None)
+        libc.mallopt(-1, 512 << 20)  # M_TRIM_THRESHOLD (glibc malloc.h)
+        libc.mallopt(-3, 256 << 20)  # M_MMAP_THRESHOLD
+    except (OSError, AttributeError):
+        pass
+
+
 def default_executor(workers: int | None = None) -> cf.Executor:
     """A local process pool of ``workers`` (default os.cpu_count()) processes.
     On POSIX the workers are forked from a server that has imported
-    wheelrail once (multiprocessing "forkserver"); elsewhere "spawn"."""
+    wheelrail once (multiprocessing "forkserver"); elsewhere "spawn".  The
+    workers keep the memory they free (keep_freed_memory)."""
     n = workers or os.cpu_count() or 1
     methods = multiprocessing.get_all_start_methods()
     if "forkserver" in methods:
@@ -486,7 +510,7 @@ def default_executor(workers: int | None = None) -> cf.Executor:
         ctx.set_forkserver_preload(["wheelrail", "wheelrail.sweep"])
     else:
         ctx = multiprocessing.get_context("spawn")
-    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+    return cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=keep_freed_memory)
 
 
 def sweep(cases: Sequence, executor: cf.Executor | None = None, *, workers: int | None = None,
