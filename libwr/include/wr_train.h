@@ -67,8 +67,10 @@
  * (frequency, wave) that a far source's decay makes negligible: their
  * bounds sum to at most 1e-3 tolerance max|K_ii| per entry, a thousandth
  * of the lag cut (none at tolerance 0; ~20 % of the rows 10-20 m apart on
- * the stiff-pad track).  About 5 single-wheel kernels: 3.2 s on the two
- * cores when idle (8.4 s before), 5-6 s when other work shares them.
+ * the stiff-pad track).  The base kernel and the cross tables share one
+ * set of Bloch waves (wr_kernel_waves).  About 4 single-wheel kernels:
+ * the cross tables 2.7-3.0 s on the two cores when idle (3.5-4.1 s with
+ * the waves computed twice), 5-6 s when other work shares them.
  * The pass holds every D_ij's grid sums at once, 8 P (P + M) bytes each
  * (63 MB for two bogies), besides the tables.  Stepping (CPU time, 60 000
  * steps, N^2 history sums over 16 tables): about 10x the single wheel
