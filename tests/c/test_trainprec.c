@@ -78,9 +78,13 @@ static void against_double(void)
     wr_track *t = wrt_paper_track(WR_PAD_STIFF, 0.6, 0);
     static double Qd[NS * NW], wd[NS * NW], Q[NS * NW], w[NS * NW], Q2[NS * NW];
     /* wr_train.h, "Cross-table precision": measured 4e-8 and 5e-6 of the
-     * load on the full-size bench case; the bounds are 1e-6 (below it the
-     * precision is free: the default) and 2e-5 */
-    static const double bound[3] = {1e-6, 0, 2e-5};
+     * load on the full-size bench case, 4.0e-8 and 5.3e-6 here.  Single:
+     * each entry carries float's relative rounding (6e-8) and the cross
+     * terms are a fraction of the force, so a few times that bounds it (a
+     * wrong widening or a lost row would be far above).  16-bit: an entry
+     * is off by at most 3e-5 of its row's peak and the carried errors
+     * telescope over the sum, so twice the measured value */
+    static const double bound[3] = {2e-7, 0, 1e-5};
     static const char *name[3] = {"single", "double", "int16"};
     wr_kernel_set *sd = make_set(t, WR_CROSS_DOUBLE, 2);
     size_t bd = run(sd, Qd, wd), b[3] = {0, 0, 0};
