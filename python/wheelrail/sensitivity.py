@@ -21,13 +21,14 @@ changes over its half-power width, a relative width ~ the loss factors
 0.1-0.6), so the truncation error is ~ 1e-4/6/0.01 ~ 2e-3 of e at worst,
 while the receptance features are refined to 1e-10 and the runs are
 deterministic, so their noise over h is ~1e-8.  Every elasticity is
-computed again with h/2; since the truncation error falls as h^2, the two
+computed again with h/2 (unless check=False); since the truncation error falls as h^2, the two
 differ by 3/4 of the error of the first, and ``error`` reports 4/3 of that
 difference.  ``converged`` is False where that estimate exceeds
 ``tolerance`` (absolute 0.01, or 2 % of |e|): then the quantity is not a
 smooth function of p at that scale (e.g. a feature that changed identity).
 
-Every evaluation (2 steps x 2 signs x parameters + the base point) is a task
+Every evaluation (2 steps, or 1 without the check, x 2 signs x parameters
++ the base point) is a task
 of ``wr.sweep``: run in parallel on its executor, identical tasks computed
 once, and runs that share a kernel built once.
 """
@@ -165,7 +166,7 @@ def _base_value(q, out):
 def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP,
                 features: FeatureOptions | dict | None = None, lines_per_band: int = 64,
                 executor=None, workers: int | None = None, progress=None,
-                base_runs: dict | None = None) -> Sensitivity:
+                base_runs: dict | None = None, check: bool = True) -> Sensitivity:
     """Elasticities d ln q / d ln p (see the module doc).
 
     track       a wr.Track (or anything wr.TrackSpec.of accepts)
@@ -178,6 +179,9 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
                 with its seed, harmonics kind="smooth"; attenuation runs the
                 track with and without its dampers on the same roughness.
     step        h in ln p (default 0.01, i.e. +-1 %); also computed with h/2
+    check       compute the h/2 check (default); False halves the runs and
+                leaves ``check`` and ``error`` NaN and ``converged`` False
+                (not checked), for callers that only show the elasticities
     features    where the receptance features are searched (FeatureOptions
                 or a dict of its fields: x, xi, fmin, fmax, n)
     executor, workers, progress   as for wr.sweep
@@ -192,6 +196,7 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
     qs = Q.parse_list(quantities)
     ps = P.parse_list(P.names_of(track) if params is None else params, track)
     h = checks.number(step, "step", positive=True)
+    steps = (h, 0.5 * h) if checks.flag(check, "check") else (h,)
     if h > 0.2:
         raise invalid(f"step = {h:g}: at most 0.2 in ln p (a central difference over a factor "
                       f"{math.exp(2 * h):.3g} is no derivative)")
@@ -206,7 +211,7 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
     wheel0 = {f: getattr(template, f) for f in P.WHEEL.values()}
 
     points = [(track, wheel0)]
-    for hh in (h, 0.5 * h):
+    for hh in steps:
         for p in ps:
             for sign in (1.0, -1.0):
                 points.append(P.apply(track, [(p, math.exp(sign * hh))], wheel0))
@@ -221,13 +226,14 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
     outs = [_outputs({k: results[t] for k, t in tasks.items()}, qs) for tasks in per_point]
 
     nq, npar = len(qs), len(ps)
-    logs = np.array([[q.log_value(o) for q in qs] for o in outs[1:]])  # (4 npar, nq)
-    logs = logs.reshape(2, npar, 2, nq)
-    e = np.empty((2, nq, npar))
-    for s, hh in enumerate((h, 0.5 * h)):
+    logs = np.array([[q.log_value(o) for q in qs] for o in outs[1:]])  # (2 steps or 1) x 2 npar, nq
+    logs = logs.reshape(len(steps), npar, 2, nq)
+    e = np.full((2, nq, npar), np.nan)  # e[1] stays NaN without the check
+    for s, hh in enumerate(steps):
         e[s] = ((logs[s, :, 0, :] - logs[s, :, 1, :]) / (2.0 * hh)).T
     err = 4.0 / 3.0 * np.abs(e[0] - e[1])
-    ok = err <= np.maximum(TOLERANCE[0], TOLERANCE[1] * np.abs(e[0]))
+    with np.errstate(invalid="ignore"):
+        ok = err <= np.maximum(TOLERANCE[0], TOLERANCE[1] * np.abs(e[0]))
     return Sensitivity(
         quantities=[q.name for q in qs], params=[p.name for p in ps],
         elasticity=e[0], check=e[1], error=err, converged=ok & np.isfinite(e[0]),

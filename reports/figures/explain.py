@@ -94,14 +94,18 @@ def _fit_and_start(ctx):
 def _sensitivity(ctx):
     """The sensitivity table's elasticities (wr.sensitivity on the pool); the
     base point's smooth run is the sweep's (the same case: Table 1's track,
-    the main speed, the report's settings)."""
+    the main speed, the report's settings).  Without the half-step check:
+    the table shows the elasticities only, and the check would double its
+    runs (ten kernels, a tenth of the report's); the test suite checks the
+    method's convergence."""
     key = analysis.smooth_key(ctx, "stiff", BAY, False)
     sweep = ctx.cache.get("sweep")
     base = sweep.case(key) if sweep is not None else ctx.results.get(key)
     return wr.sensitivity(ctx.track("stiff", BAY, False), ["harmonic1", "resonance1.f_hz",
                           "antiresonance1.f_hz", "resonance2.f_hz"], SENS, case=_case(
                           ctx, ctx.track("stiff", BAY, False)), executor=ctx.pool,
-                          workers=ctx.workers, base_runs=None if base is None else {"smooth": base})
+                          workers=ctx.workers, base_runs=None if base is None else {"smooth": base},
+                          check=False)
 
 
 def start(ctx):
@@ -201,7 +205,9 @@ def fig_explain(ctx, spec):
     sens_tab = Table("Elasticities d ln q / d ln p of the stiff-pad track (Table 1; harmonic1: "
                      "contact force, smooth rail)", ["quantity"] + SENS,
                      [[q] + [f"{e:+.2f}".replace("-", "−") for e in sens.elasticity[i]]
-                      for i, q in enumerate(sens.quantities)])
+                      for i, q in enumerate(sens.quantities)],
+                     note=f"Central differences over ±{100 * sens.step:g} % of each parameter, "
+                          "one run per point (wr.sensitivity without its half-step check).")
     q_need = 1.0 / ratio[("stiff", "q1")][0]
     q_got = ratio[("stiff", "q1")][1] / ratio[("stiff", "q1")][0]
     dmean = mean_change["stiff"]

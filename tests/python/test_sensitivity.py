@@ -78,6 +78,19 @@ def test_half_step_check_and_parallel(damped):
     assert s1.error[1, 1] > 0.01
 
 
+def test_without_the_check(damped):
+    # check=False runs the h step only: the same elasticities bit for bit,
+    # nothing claimed about their convergence
+    q = ["pinned_pinned.f_hz", "decay_rate@1000"]
+    full = wr.sensitivity(damped, q, ["sleeper.k_pad", "bay"], workers=1)
+    bare = wr.sensitivity(damped, q, ["sleeper.k_pad", "bay"], workers=1, check=False)
+    assert np.array_equal(full.elasticity, bare.elasticity)
+    assert np.isnan(bare.check).all() and np.isnan(bare.error).all()
+    assert not bare.converged.any()
+    with pytest.raises(wr.WrValueError, match="check = 1"):
+        wr.sensitivity(damped, q, ["bay"], workers=1, check=1)
+
+
 def test_run_quantities(damped):
     case = dict(speed=60, length=20 * 0.544, memory=0.04, f_max=3000, step=0.004)
     s = wr.sensitivity(damped, ["mean:contact_force", "harmonic1", "attenuation:contact_force@1000"],
