@@ -344,6 +344,7 @@ static wr_train *build(const wr_kernel_set *set, wr_vehicle_model *model,
         return NULL;
     }
     fill_ring(t);
+    wr__train_history_init(t);
     return t;
 }
 

@@ -15,4 +15,12 @@ void wr__train_set_info(wr_train *t, double v_cr, double V);
  * already taken, or no memory). */
 int wr__train_history_blocks(wr_train *t, int blk);
 
+/* For the tests: the single wheel's paired sums (train_history.c, "Paired
+ * sums"): mode 2 AVX2, 1 plain C, 0 off, set before the first step.
+ * Returns the previous mode (a new stepper's: 2 where the CPU has AVX2 and
+ * the pairs serve, else 0), or -1 with nothing changed (steps taken, mode
+ * 2 without AVX2, or a stepper the pairs do not serve: several wheels or a
+ * reduced-precision row). */
+int wr__train_history_paired(wr_train *t, int mode);
+
 #endif

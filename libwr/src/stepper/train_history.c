@@ -2,17 +2,28 @@
  * products over the past forces (the single-wheel sums bit-identical to the
  * old stepper; several wheels batched through train_dots.c) and the cycles
  * of visits per phase. */
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "stepper/train_internal.h"
 
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(WR_NO_SIMD)
+#define HISTORY_PAIRED 1
+#include <immintrin.h>
+#endif
+
 /* sum_{s<m} a[s] b[s] with eight partial sums in a fixed order (as
  * contact.c always did: vectorises without reassociation); `af` instead of
- * `a`: single-precision coefficients, products in double. */
-static inline double dot_body(const double *a, const float *af, const double *b, int m)
+ * `a`: single-precision coefficients, products in double.  dot_from takes
+ * the partial sums acc of the blocks of eight before i (i a multiple of 8)
+ * and goes on from there: the same sums as dot_body's. */
+static inline double dot_from(const double acc0[8], int i, const double *a, const float *af,
+                              const double *b, int m)
 {
-    double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    int i = 0, l;
+    double acc[8];
+    int l;
+    for (l = 0; l < 8; l++) /* a local copy: kept in registers whatever acc0 aliases */
+        acc[l] = acc0[l];
     if (af) {
         for (; i + 8 <= m; i += 8)
             for (l = 0; l < 8; l++)
@@ -29,11 +40,68 @@ static inline double dot_body(const double *a, const float *af, const double *b,
     return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
 }
 
+static inline double dot_body(const double *a, const float *af, const double *b, int m)
+{
+    static const double zero[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    return dot_from(zero, 0, a, af, b, m);
+}
+
 /* The single-wheel stepper's sums (bit-identical to its past outputs on
  * every machine: built for the baseline ISA only). */
 static double dot1(const double *a, const float *af, const double *b, int m)
 {
     return dot_body(a, af, b, m);
+}
+
+/* Paired sums.  One wheel's sum is a chain of adds eight partial sums
+ * wide, which the adds' latency bounds, not the loads.  Step s + 1's row
+ * against its window needs the force of step s only in its last entry
+ * (lag 1), so its blocks of eight before that entry are summed here,
+ * during step s, beside step s's own: two independent chains in flight,
+ * each partial sum the same products added in the same order as dot_body
+ * (mul then add, no FMA, as the baseline build), so the outputs are
+ * bit-identical; step s + 1 then sums only its last entries.  About 1.6x
+ * faster sums for the same bits (the stepper's whole history part). */
+static void blocks2_plain(const double *a0, const double *b0, const double *a1, const double *b1,
+                          int end, double acc0[8], double acc1[8])
+{
+    int i, l;
+    for (l = 0; l < 8; l++)
+        acc0[l] = acc1[l] = 0.0;
+    for (i = 0; i < end; i += 8)
+        for (l = 0; l < 8; l++) {
+            acc0[l] += a0[i + l] * b0[i + l];
+            acc1[l] += a1[i + l] * b1[i + l];
+        }
+}
+
+#ifdef HISTORY_PAIRED
+__attribute__((target("avx2"))) static void blocks2_avx2(const double *a0, const double *b0,
+                                                         const double *a1, const double *b1,
+                                                         int end, double acc0[8], double acc1[8])
+{
+    __m256d x0 = _mm256_setzero_pd(), x1 = x0, y0 = x0, y1 = x0;
+    int i;
+    for (i = 0; i < end; i += 8) {
+        x0 = _mm256_add_pd(x0, _mm256_mul_pd(_mm256_loadu_pd(a0 + i), _mm256_loadu_pd(b0 + i)));
+        x1 = _mm256_add_pd(x1, _mm256_mul_pd(_mm256_loadu_pd(a0 + i + 4), _mm256_loadu_pd(b0 + i + 4)));
+        y0 = _mm256_add_pd(y0, _mm256_mul_pd(_mm256_loadu_pd(a1 + i), _mm256_loadu_pd(b1 + i)));
+        y1 = _mm256_add_pd(y1, _mm256_mul_pd(_mm256_loadu_pd(a1 + i + 4), _mm256_loadu_pd(b1 + i + 4)));
+    }
+    _mm256_storeu_pd(acc0, x0);
+    _mm256_storeu_pd(acc0 + 4, x1);
+    _mm256_storeu_pd(acc1, y0);
+    _mm256_storeu_pd(acc1 + 4, y1);
+}
+#endif
+
+int wr__train_history_can_pair(void)
+{
+#ifdef HISTORY_PAIRED
+    return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+    return 0;
+#endif
 }
 
 /* Each step reads one row of every pair's table, and a row comes back only
@@ -84,6 +152,36 @@ static int older(const wr_train *t, int ij, int v)
 {
     long n = (long)t->tab.k2[ij] - (long)v * t->P;
     return n < 0 ? 0 : n > t->tab.cnt[ij] ? t->tab.cnt[ij] : (int)n;
+}
+
+/* One wheel's h at the current step (phase p) by paired sums: from the
+ * partial sums the previous step left for it, if any, else with the next
+ * step's partial sums over its entries before lag 1 (see "Paired sums"). */
+static double history_paired(wr_train *t, int p)
+{
+    train_history *hs = &t->hist;
+    int c = t->tab.cnt[0], k2 = t->tab.k2[0], P = t->P, end;
+    size_t steps = t->steps;
+    const double *ring = hs->ring + (hs->Lr - (size_t)k2), *win = ring + steps % hs->Lr;
+    const double *row = t->tab.krev[0] + (size_t)((p + t->tab.shift[0]) % P) * c, *next;
+    double acc[8];
+    if (hs->pre_step == steps)
+        return dot_from(hs->pre_acc, hs->pre_end, row, NULL, win, c);
+    /* entry e of the next step's window holds the force of step
+     * steps + 1 - k2 + e: known now for e < k2 - 1 */
+    end = ((c < k2 - 1 ? c : k2 - 1) / 8) * 8;
+    if (end < 8)
+        return dot1(row, NULL, win, c);
+    next = t->tab.krev[0] + (size_t)((p + 1 + t->tab.shift[0]) % P) * c;
+#ifdef HISTORY_PAIRED
+    if (hs->paired == 2)
+        blocks2_avx2(row, win, next, ring + (steps + 1) % hs->Lr, end, acc, hs->pre_acc);
+    else
+#endif
+        blocks2_plain(row, win, next, ring + (steps + 1) % hs->Lr, end, acc, hs->pre_acc);
+    hs->pre_step = steps + 1;
+    hs->pre_end = end;
+    return dot_from(acc, end, row, NULL, win, c);
 }
 
 /* h_i of the current step (phase p) into t->ws.h; at a first visit also the
@@ -204,7 +302,9 @@ static void history_many(wr_train *t, int p)
 
 void wr__train_history_sums(wr_train *t, int p)
 {
-    if (t->N == 1)
+    if (t->hist.paired)
+        t->ws.h[0] = history_paired(t, p);
+    else if (t->N == 1)
         history_one(t, p);
     else
         history_many(t, p);
@@ -222,5 +322,34 @@ int wr__train_history_blocks(wr_train *t, int blk)
     t->hist.pend = pend;
     old = t->hist.blk;
     t->hist.blk = blk;
+    if (blk != 1) /* the pairs are the plain sum's, blk 1 */
+        t->hist.paired = 0;
+    return old;
+}
+
+/* Paired sums where they serve (one wheel, a double-precision row, AVX2):
+ * hist.paired 2; 1 for the plain C pairs, which only the tests choose. */
+static int can_pair(const wr_train *t)
+{
+    return t->N == 1 && t->hist.blk == 1 && t->tab.krev[0] && !t->tab.krevf[0] &&
+           !t->tab.krevh[0] && t->tab.cnt[0] > 0;
+}
+
+void wr__train_history_init(wr_train *t)
+{
+    t->hist.pre_step = SIZE_MAX;
+    t->hist.pre_end = 0;
+    t->hist.paired = can_pair(t) && wr__train_history_can_pair() ? 2 : 0;
+}
+
+int wr__train_history_paired(wr_train *t, int mode)
+{
+    int old;
+    if (!t || t->steps > 0 || mode < 0 || mode > 2 || (mode && !can_pair(t)) ||
+        (mode == 2 && !wr__train_history_can_pair()))
+        return -1;
+    old = t->hist.paired;
+    t->hist.pre_step = SIZE_MAX;
+    t->hist.paired = mode;
     return old;
 }

@@ -33,6 +33,12 @@ typedef struct train_history {
     double *ring;       /* [N][2 Lr] past forces, each stored twice */
     int blk;            /* visits of a phase per history cycle (1: the plain sum, N = 1) */
     double *pend;       /* [N][blk P] the cycle's later visits: their sums over older forces */
+    /* N = 1 on AVX2 (train_history.c, "Paired sums"): the next step's
+     * partial sums over its older lags, computed together with this step's */
+    int paired;         /* 2: AVX2 pairs, 1: plain C pairs (tests), 0: none */
+    size_t pre_step;    /* the step pre_acc belongs to (SIZE_MAX: none) */
+    int pre_end;        /* the row entries they cover, [0, pre_end) */
+    double pre_acc[8];
 } train_history;
 
 /* Scratch of one step (no allocation in the step). */
@@ -89,6 +95,11 @@ int wr__hertz_root(double A, double BC, double guess, double *delta);
 /* The coupled Hertz equations of the step: t->A, t->B set, t->dl the guess
  * and the root (train_contact.c).  0 or -1 (no convergence). */
 int wr__train_coupled_root(wr_train *t);
+
+/* The paired sums' state once the tables are in (train_history.c); 1 if
+ * this CPU runs them (AVX2). */
+void wr__train_history_init(wr_train *t);
+int wr__train_history_can_pair(void);
 
 /* Visits per phase of a history cycle for rows of cnt lags (train_history.c). */
 int wr__train_cycle_blocks(int N, int P, int cnt);
