@@ -80,19 +80,17 @@ typedef struct xdiff {
 } xdiff;
 
 typedef struct xbuild {
-    const wr_track *track;
     wr__inversion inv;
     int P, M, threads;
     int impl, chunk;           /* product implementation and frequencies per chunk */
     int nw;                    /* rows per frequency: 2 waves, or 4 with their conjugates (causal) */
     double mirror;             /* causal: g_c = H(t) (g(t) + mirror g(-t)), mirror = -1 or +1 */
     double dt, step;
-    double *pos;               /* [P] phase positions */
-    wr_cplx (*R)[2], (*S)[2];  /* [nfreq * P] separable factors of every frequency */
-    wr_cplx (*lam)[2];         /* [nfreq] */
-    wr_kernel_waves *waves;    /* when not NULL: R, S, lam and the 0+ data are its (not owned here) */
-    wr_periodic **solvers;
-    int *status;
+    /* the base kernel's waves (a set with cross tables always shares them):
+     * R, S, lam and the 0+ data are theirs */
+    wr_kernel_waves *waves;
+    const wr_cplx (*R)[2], (*S)[2]; /* [nfreq * P] separable factors of every frequency */
+    const wr_cplx (*lam)[2];   /* [nfreq] */
     xdiff *dl;                 /* [nd] the offset differences */
     int nd, cur;               /* cur: the one task_xrows works on */
     /* the product, per chunk of frequencies */
@@ -106,20 +104,6 @@ typedef struct xbuild {
     int nkb, nka;              /* how many */
     double *Gr, *Gi;           /* [nw chunk][Wb] the kept rows of the window, gathered */
 } xbuild;
-
-static void task_waves_all(void *ctx, int w, int nw)
-{
-    xbuild *b = ctx;
-    size_t i;
-    for (i = (size_t)w; i < b->inv.N; i += (size_t)nw) {
-        int st = wr__periodic_bloch_at(b->solvers[w], wr__inversion_omega(&b->inv, i), (size_t)b->P,
-                                       b->pos, b->R + i * b->P, b->S + i * b->P, b->lam[i]);
-        if (st) { /* stop: a later success would clear the solver's message */
-            b->status[w] = st;
-            break;
-        }
-    }
-}
 
 /* Wave j of frequency f (j >= 2: the conjugate waves, causal). */
 static wr_cplx wave_lam(const xbuild *b, size_t f, int j)
@@ -521,17 +505,9 @@ static int build_cross(xbuild *b, const xdiff *x, const double *head, double *T,
     }
     cross_tail(&b->inv, b->dt, b->step, D, (int)M, b->nw == 4 ? b->mirror : 0.0, tail);
     {
-        wr_cplx lam[2];
-        if (b->waves) { /* the same call's values, made once */
-            memcpy(R0, b->waves->R0, (size_t)P * sizeof *R0);
-            memcpy(S0, b->waves->S0, (size_t)P * sizeof *S0);
-            lam[0] = b->waves->lam0[0];
-            lam[1] = b->waves->lam0[1];
-        } else if ((st = wr__periodic_bloch_at(b->solvers[0], WR__OMEGA_0PLUS, (size_t)P, b->pos, R0,
-                                               S0, lam))) {
-            wr__err(err, st, "%s", wr_periodic_errmsg(b->solvers[0]));
-            goto done;
-        }
+        const wr_cplx *lam = b->waves->lam0;
+        memcpy(R0, b->waves->R0, (size_t)P * sizeof *R0);
+        memcpy(S0, b->waves->S0, (size_t)P * sizeof *S0);
         lpow[0][0] = lpow[0][1] = 1.0;
         for (n = 1; n < npow; n++) {
             lpow[n][0] = lpow[n - 1][0] * lam[0];
@@ -567,12 +543,9 @@ done:
 /* Everything an xbuild owns (NULL members included). */
 static void xbuild_free(xbuild *b)
 {
-    double *arrays[] = {b->pos, b->A0r, b->A0i, b->B0r, b->B0i, b->Ar, b->Ai,
+    double *arrays[] = {b->A0r, b->A0i, b->B0r, b->B0i, b->Ar, b->Ai,
                         b->Br, b->Bi, b->Cr, b->Ci, b->Er, b->Ei, b->Gr, b->Gi};
     size_t i;
-    int w;
-    for (w = 0; b->solvers && w < b->threads; w++)
-        wr_periodic_destroy(b->solvers[w]);
     for (i = 0; b->dl && i < (size_t)b->nd; i++) {
         free(b->dl[i].outb);
         free(b->dl[i].outa);
@@ -582,13 +555,6 @@ static void xbuild_free(xbuild *b)
     }
     for (i = 0; i < sizeof arrays / sizeof *arrays; i++)
         free(arrays[i]);
-    free(b->solvers);
-    free(b->status);
-    if (!b->waves) {
-        free(b->R);
-        free(b->S);
-        free(b->lam);
-    }
     free(b->dl);
     free(b->mapb);
     free(b->mapa);
@@ -770,8 +736,7 @@ static int xbuild_setup(xbuild *b, const wr_kernel_set *s, const wr_track *track
                         const wr_kernel_config *kc, int causal, const long *Dlist, int nD)
 {
     size_t rowb;
-    int d, i;
-    b->track = track;
+    int d;
     b->P = s->P;
     b->M = s->M;
     b->dt = s->dt;
@@ -785,18 +750,9 @@ static int xbuild_setup(xbuild *b, const wr_kernel_set *s, const wr_track *track
      * soft-pad bogie then diverges faster than with the truncated tables) */
     b->mirror = -1.0;
     wr__inversion_init(&b->inv, &track->cfg.rail, &kc->grid);
-    b->pos = malloc((size_t)s->P * sizeof *b->pos);
-    if (b->waves) {
-        b->R = b->waves->R;
-        b->S = b->waves->S;
-        b->lam = b->waves->lam;
-    } else {
-        b->R = malloc(b->inv.N * s->P * sizeof *b->R);
-        b->S = malloc(b->inv.N * s->P * sizeof *b->S);
-        b->lam = malloc(b->inv.N * sizeof *b->lam);
-    }
-    b->solvers = calloc((size_t)b->threads, sizeof *b->solvers);
-    b->status = calloc((size_t)b->threads, sizeof *b->status);
+    b->R = (const wr_cplx (*)[2])b->waves->R;
+    b->S = (const wr_cplx (*)[2])b->waves->S;
+    b->lam = (const wr_cplx (*)[2])b->waves->lam;
     b->dl = calloc((size_t)nD, sizeof *b->dl);
     b->nd = nD;
     rowb = (size_t)s->P * 4 * b->chunk * sizeof(double);
@@ -808,29 +764,10 @@ static int xbuild_setup(xbuild *b, const wr_kernel_set *s, const wr_track *track
     b->Ai = malloc(rowb);
     b->Br = malloc(rowb);
     b->Bi = malloc(rowb);
-    if (!b->pos || !b->R || !b->S || !b->lam || !b->solvers || !b->status || !b->dl || !b->A0r ||
-        !b->A0i || !b->B0r || !b->B0i || !b->Ar || !b->Ai || !b->Br || !b->Bi)
+    if (!b->dl || !b->A0r || !b->A0i || !b->B0r || !b->B0i || !b->Ar || !b->Ai || !b->Br || !b->Bi)
         return WR_ENOMEM;
     for (d = 0; d < nD; d++)
         xdiff_geometry(b->dl + d, Dlist[d], s->P, s->M);
-    for (i = 0; i < s->P; i++)
-        b->pos[i] = i * s->step;
-    return WR_OK;
-}
-
-/* The Bloch waves of every frequency, on the build's threads (none to do
- * with the base kernel's waves). */
-static int xbuild_waves(xbuild *b, wr_error *err)
-{
-    int w;
-    for (w = 0; !b->waves && w < b->threads; w++)
-        if (!(b->solvers[w] = wr_periodic_create(b->track, err)))
-            return err ? err->status : WR_ENOMEM;
-    if (!b->waves)
-        wr__parallel(b->threads, task_waves_all, b);
-    for (w = 0; w < b->threads; w++)
-        if (b->status[w])
-            return wr__err(err, b->status[w], "%s", wr_periodic_errmsg(b->solvers[w]));
     return WR_OK;
 }
 
@@ -885,7 +822,7 @@ static int build_tables(wr_kernel_set *s, xbuild *b, const wr_kernel_set_config 
     int d, st = (T && head && headtail) ? WR_OK : WR_ENOMEM;
     if (st)
         wr__err(err, st, "out of memory for a %d-wheel kernel set", s->N);
-    if (!st && !(st = xbuild_waves(b, err))) {
+    if (!st) {
         /* the head's time weights (functions of k only) */
         wr__inversion_lag_corrections(&b->inv, s->dt, s->step, 0, s->M + 1, headtail, head);
         if (xprune(b, 1e-3 * sc->tolerance * table_peak(wr_kernel_table(s->base), nt)))
@@ -935,6 +872,10 @@ wr_kernel_set *wr_kernel_set_create(const wr_track *track, const wr_kernel_confi
     if (!(Dlist = malloc(((size_t)wheels * wheels + 1) * sizeof *Dlist)))
         goto nomem;
     nD = offset_differences(s, sc.causal, Dlist);
+    if (nD > 0 && !b.waves) { /* base_kernel shares its waves whenever cross tables exist */
+        st = wr__err(err, WR_EINTERNAL, "kernel set: cross tables without the base kernel's waves");
+        goto fail;
+    }
     if (nD > 0 && xbuild_setup(&b, s, track, &kc, sc.causal, Dlist, nD))
         goto nomem;
     if (nD > 0 && (st = build_tables(s, &b, &sc, Dlist, nD, peak, err)))
