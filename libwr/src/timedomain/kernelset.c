@@ -493,26 +493,22 @@ static int build_cross(xbuild *b, const xdiff *x, const double *head, double *T,
     long P = b->P, D = x->D, M = b->M, pr, k;
     int st = WR_OK;
     double *tail = NULL;
-    wr_cplx (*R0)[2] = NULL, (*S0)[2] = NULL, (*lpow)[2] = NULL;
+    /* omega -> 0+: the base kernel's waves */
+    const wr_cplx (*R0)[2] = (const wr_cplx (*)[2])b->waves->R0,
+                  (*S0)[2] = (const wr_cplx (*)[2])b->waves->S0, *lam = b->waves->lam0;
+    wr_cplx (*lpow)[2] = NULL;
     long npow = (labs(D) + M + P) / P + 2, n;
     tail = malloc((size_t)(M + 1) * sizeof *tail);
-    R0 = malloc((size_t)P * sizeof *R0);
-    S0 = malloc((size_t)P * sizeof *S0);
     lpow = malloc((size_t)npow * sizeof *lpow);
-    if (!tail || !R0 || !S0 || !lpow) {
+    if (!tail || !lpow) {
         st = wr__err(err, WR_ENOMEM, "out of memory for a %ld x %ld cross table", P, M + 1);
         goto done;
     }
     cross_tail(&b->inv, b->dt, b->step, D, (int)M, b->nw == 4 ? b->mirror : 0.0, tail);
-    {
-        const wr_cplx *lam = b->waves->lam0;
-        memcpy(R0, b->waves->R0, (size_t)P * sizeof *R0);
-        memcpy(S0, b->waves->S0, (size_t)P * sizeof *S0);
-        lpow[0][0] = lpow[0][1] = 1.0;
-        for (n = 1; n < npow; n++) {
-            lpow[n][0] = lpow[n - 1][0] * lam[0];
-            lpow[n][1] = lpow[n - 1][1] * lam[1];
-        }
+    lpow[0][0] = lpow[0][1] = 1.0;
+    for (n = 1; n < npow; n++) {
+        lpow[n][0] = lpow[n - 1][0] * lam[0];
+        lpow[n][1] = lpow[n - 1][1] * lam[1];
     }
     for (pr = 0; pr < P; pr++) {
         double *row = T + (size_t)pr * (M + 1);
@@ -527,15 +523,12 @@ static int build_cross(xbuild *b, const xdiff *x, const double *head, double *T,
                 v = x->outa[(size_t)pr * x->na + (sig - x->sa)];
             /* causal: the head is odd in t, head(t) + mirror head(-t) =
              * (1 - mirror) head(t) */
-            row[k] = v + tail[k] + head_g0((const wr_cplx (*)[2])R0, (const wr_cplx (*)[2])S0,
-                                           (const wr_cplx (*)[2])lpow,
-                                           P, pr, sig) * (b->nw == 4 ? 1.0 - b->mirror : 1.0) * head[k];
+            row[k] = v + tail[k] + head_g0(R0, S0, (const wr_cplx (*)[2])lpow, P, pr, sig) *
+                                       (b->nw == 4 ? 1.0 - b->mirror : 1.0) * head[k];
         }
     }
 done:
     free(tail);
-    free(R0);
-    free(S0);
     free(lpow);
     return st;
 }
