@@ -85,6 +85,11 @@ static void against_double(void)
      * is off by at most 3e-5 of its row's peak and the carried errors
      * telescope over the sum, so twice the measured value */
     static const double bound[3] = {2e-7, 0, 1e-5};
+    /* the rail at the wheels, of 1 mm (measured 2.3e-9 and 2.5e-7): the
+     * force's change over the Hertz stiffness and the rail's compliance,
+     * about a twentieth of the force's relative change; the same rule, a
+     * few times the measured in single and twice it in 16-bit */
+    static const double wbound[3] = {1e-8, 0, 5e-7};
     static const char *name[3] = {"single", "double", "int16"};
     wr_kernel_set *sd = make_set(t, WR_CROSS_DOUBLE, 2);
     size_t bd = run(sd, Qd, wd), b[3] = {0, 0, 0};
@@ -108,7 +113,9 @@ static void against_double(void)
             wr_kernel_set_destroy(s);
         }
         wrt_check(dQ < bound[p], "%s cross tables: forces within %.1e of the load of the double "
-                  "tables' (%.1e; rail within %.1e of 1 mm)", name[p], bound[p], dQ, dw);
+                  "tables' (%.1e)", name[p], bound[p], dQ);
+        wrt_check(dw < wbound[p], "%s cross tables: rail displacements within %.1e of 1 mm of the "
+                  "double tables' (%.1e)", name[p], wbound[p], dw);
         wrt_check(same, "%s cross tables: the same bits from tables built on 1 and 2 threads, "
                   "and run twice", name[p]);
     }
