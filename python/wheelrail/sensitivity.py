@@ -232,8 +232,7 @@ def sensitivity(track, quantities, params=None, *, case=None, step: float = STEP
     for s, hh in enumerate(steps):
         e[s] = ((logs[s, :, 0, :] - logs[s, :, 1, :]) / (2.0 * hh)).T
     err = 4.0 / 3.0 * np.abs(e[0] - e[1])
-    with np.errstate(invalid="ignore"):
-        ok = err <= np.maximum(TOLERANCE[0], TOLERANCE[1] * np.abs(e[0]))
+    ok = err <= np.maximum(TOLERANCE[0], TOLERANCE[1] * np.abs(e[0]))  # NaN (no check): False
     return Sensitivity(
         quantities=[q.name for q in qs], params=[p.name for p in ps],
         elasticity=e[0], check=e[1], error=err, converged=ok & np.isfinite(e[0]),

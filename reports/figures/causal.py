@@ -124,7 +124,7 @@ def _causal_runs(s, pad, bay):
     """A pool task (settings in, numbers out): the causal twin's runs of one
     bay and pad (smooth at 0.544 m; rough with and without dampers, seed
     ``settings.seed``) reduced to _numbers."""
-    rough = wr.Excitation(kind="rough", seed=s.seed)  # wr.Roughness.paper(seed=s.seed)
+    rough = wr.Excitation(kind="rough", seed=s.seed)  # the paper roughness of that seed
     t = _track(pad, bay, False, "causal")
     k = _kernel(t, s)
     smooth = _run(t, k, None, s.smooth_bays * 0.544) if bay == 0.544 else None
